@@ -1,11 +1,10 @@
 // softbench generate: simulate a scene (or one shard of a sweep) and write its dataset(s);
 // softbench sweep-merge: check a sweep's datasets and index them (docs/sweeps.md).
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <regex>
 
 #include "apps/commands.h"
+#include "apps/stop_signal.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "sim/dataset_writer.h"
@@ -35,27 +34,6 @@ struct GenerateArgs {
   std::string shard;
   bool quiet = false;
 };
-
-// SIGINT (Ctrl-C) and SIGTERM (batch systems at their time limit) ask the run to stop after the frame
-// in progress; a second signal kills at once (SA_RESETHAND). Signal handlers can only reach globals.
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnStopSignal(int signo) {
-  g_signal = signo;
-  g_stop.store(true);
-}
-
-void InstallStopHandlers() {
-  struct sigaction sa {};
-  sa.sa_handler = OnStopSignal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
-
-int StopExitCode() { return 128 + (g_signal ? static_cast<int>(g_signal) : SIGINT); }
 
 // The command line again, with --resume added, for the "how to finish" message.
 std::string ResumeCommand(const std::vector<std::string>& argv) {
@@ -99,7 +77,7 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
   options.progress = !a.quiet;
   options.resume = a.resume;
   options.run_id = sim::RunId(scene_text, scene, a.seed);
-  options.stop = &g_stop;
+  options.stop = &StopRequested();
   const sim::GenerateSummary summary = sim::GenerateDataset(scene, options);
   switch (summary.status) {
     case sim::GenerateStatus::kAlreadyComplete:
@@ -135,7 +113,7 @@ void RunShard(const GenerateArgs& a, const std::string& resume_command) {
   options.resume = a.resume;
   options.force = a.force;
   options.progress = !a.quiet;
-  options.stop = &g_stop;
+  options.stop = &StopRequested();
   const sim::SweepRunSummary s = sim::RunSweep(sweep, options);
   const std::string shard = std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count);
   if (s.interrupted) {

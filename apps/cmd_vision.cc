@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands.h"
+#include "apps/stop_signal.h"
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
@@ -71,8 +72,21 @@ void RunTrack(const TrackFlags& flags) {
                                           : fs::path("track.csv");
   std::optional<cv::Rect> hsv_rect;
   if (flags.method == "hsv") hsv_rect = HsvRectangle(flags.vision, flags.input, is_dataset);
-  const vision::RecordingTrack result = vision::TrackRecording(source, params, hsv_rect);
-  WriteFileAtomically(out, dataset::TrackToCsv(result.track));
+  // Streamed, so memory stays flat however long the recording; track.csv appears only when complete.
+  // Ctrl-C stops after the frame in progress and removes the partial file.
+  AtomicFileWriter track_csv(out);
+  track_csv.Write(dataset::TrackCsvHeader());
+  InstallStopHandlers();
+  const vision::RecordingTrack result = vision::TrackRecording(
+      source, params, hsv_rect, true, [&](int frame, const dataset::TrackFrame& nodes, int node_count) {
+        if (StopRequested()) {
+          throw Interrupted("track stopped at frame " + std::to_string(frame) + "; nothing written to " +
+                                out.string() + " (it is written only when complete)",
+                            StopExitCode());
+        }
+        track_csv.Write(dataset::TrackFrameToCsv(frame, nodes, node_count));
+      });
+  track_csv.Commit();
 
   const vision::TrackerTimes& t = result.times;
   const int node_count = result.track.node_count, contour_node_count = result.contour_node_count;

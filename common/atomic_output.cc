@@ -111,25 +111,40 @@ void AtomicOutputDir::Commit() {
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
-void WriteFileAtomically(const fs::path& path, const std::string& contents) {
-  const fs::path tmp = TemporarySibling(path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string() + ": cannot open for writing");
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError(path.string() + ": write failed");
-    }
+AtomicFileWriter::AtomicFileWriter(fs::path path) : path_(std::move(path)), temporary_(TemporarySibling(path_)) {
+  file_ = std::fopen(temporary_.c_str(), "wb");
+  if (file_ == nullptr) throw InputError(path_.string() + ": cannot open for writing");
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temporary_, ec);
   }
+}
+
+void AtomicFileWriter::Write(const std::string& piece) {
+  if (file_ == nullptr || std::fwrite(piece.data(), 1, piece.size(), file_) != piece.size()) {
+    throw InputError(path_.string() + ": write failed");
+  }
+}
+
+void AtomicFileWriter::Commit() {
+  if (file_ == nullptr) throw InputError(path_.string() + ": write failed");
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!closed) throw InputError(path_.string() + ": write failed");
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path.string() + ": cannot rename into place");
-  }
+  fs::rename(temporary_, path_, ec);
+  if (ec) throw InputError(path_.string() + ": cannot rename into place");
+  committed_ = true;
+}
+
+void WriteFileAtomically(const fs::path& path, const std::string& contents) {
+  AtomicFileWriter writer(path);
+  writer.Write(contents);
+  writer.Commit();
 }
 
 std::string ReadFile(const fs::path& path) {

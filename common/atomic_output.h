@@ -1,6 +1,7 @@
 #pragma once
 // Writing outputs so that nothing half-written ever looks complete: everything goes into a hidden
 // temporary sibling first and is renamed into place only when complete (rename is atomic on POSIX).
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -47,6 +48,27 @@ class AtomicOutputDir {
   bool found_existing_ = false;
   bool keep_ = false;
   int lock_fd_ = -1;  // kResumable: the staging folder, flock()ed against a second writer
+};
+
+// A file written piece by piece (a long run streams its results instead of holding them): the pieces go
+// to a hidden temporary sibling, which Commit() renames to `path`. Destroyed without Commit() (an
+// error, Ctrl-C), it removes the temporary file and leaves `path` as it was. Throws InputError naming
+// `path` when it cannot be opened, written or renamed.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::filesystem::path path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void Write(const std::string& piece);
+  void Commit();
+
+ private:
+  std::filesystem::path path_;
+  std::filesystem::path temporary_;
+  std::FILE* file_ = nullptr;
+  bool committed_ = false;
 };
 
 // Writes `contents` to `path` through a temporary file in the same folder and a rename.

@@ -445,18 +445,25 @@ Track ParseTrack(const std::string& text, const std::string& source, int expecte
   return track;
 }
 
+std::string TrackCsvHeader() { return "frame,node,x,y,status\n"; }
+
+std::string TrackFrameToCsv(int frame, const TrackFrame& track_frame, int node_count) {
+  std::string out;
+  const double status = static_cast<double>(track_frame.status);
+  if (track_frame.status == TrackStatus::kLost) {
+    for (int n = 0; n < node_count; ++n) out += Join({double(frame), double(n), NAN, NAN, status});
+    return out;
+  }
+  for (size_t n = 0; n < track_frame.nodes.size(); ++n) {
+    out += Join({double(frame), double(n), track_frame.nodes[n].x, track_frame.nodes[n].y, status});
+  }
+  return out;
+}
+
 std::string TrackToCsv(const Track& track) {
-  std::string out = "frame,node,x,y,status\n";
+  std::string out = TrackCsvHeader();
   for (size_t f = 0; f < track.frames.size(); ++f) {
-    const TrackFrame& tf = track.frames[f];
-    const double status = static_cast<double>(tf.status);
-    if (tf.status == TrackStatus::kLost) {
-      for (int n = 0; n < track.node_count; ++n) out += Join({double(f), double(n), NAN, NAN, status});
-      continue;
-    }
-    for (size_t n = 0; n < tf.nodes.size(); ++n) {
-      out += Join({double(f), double(n), tf.nodes[n].x, tf.nodes[n].y, status});
-    }
+    out += TrackFrameToCsv(static_cast<int>(f), track.frames[f], track.node_count);
   }
   return out;
 }

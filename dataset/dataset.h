@@ -172,5 +172,8 @@ std::string StateToCsv(const std::vector<StateSample>& samples);
 Track ReadTrack(const std::filesystem::path& path, int expected_frames = -1);
 Track ParseTrack(const std::string& csv_text, const std::string& source, int expected_frames = -1);
 std::string TrackToCsv(const Track& track);
+// The same text in pieces, for writing a track as it is made: the header line, then each frame's rows.
+std::string TrackCsvHeader();
+std::string TrackFrameToCsv(int frame, const TrackFrame& track_frame, int node_count);
 
 }  // namespace softbench::dataset

@@ -154,17 +154,26 @@ void KillMidRunThenRerun(const std::string& args, const fs::path& output,
       std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::milliseconds>(took * fraction));
       child.Signal(signo);
       const ChildExit e = child.Wait();
-      if (e.exited) {
+      // A command that handles SIGINT stops cleanly with 128 + signal; one that does not dies of it.
+      const bool stopped = e.exited && e.exit_code == 128 + signo;
+      if (e.exited && !stopped) {
         ASSERT_EQ(e.exit_code, 0) << ReadFile(log);
         fs::remove(output);
         continue;
       }
-      EXPECT_EQ(e.signal, signo);
+      if (!stopped) EXPECT_EQ(e.signal, signo);
       killed = true;
       break;
     }
     ASSERT_TRUE(killed) << "never caught the run mid-way";
     EXPECT_FALSE(fs::exists(output)) << output << " after signal " << signo;
+    if (signo == SIGINT) {
+      // Nothing half-written left behind either, not even the hidden temporary file.
+      for (const auto& entry : fs::directory_iterator(output.parent_path())) {
+        EXPECT_NE(entry.path().filename().string().rfind("." + output.filename().string(), 0), 0u)
+            << entry.path() << " left after SIGINT";
+      }
+    }
     const CliRun rerun = Softbench(args);
     ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
     EXPECT_EQ(content(output), reference) << "rerun after signal " << signo;
