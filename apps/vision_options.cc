@@ -64,6 +64,8 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   if (f.median > 0) p.segmentation.median_ksize = f.median;
   if (f.arc_weight >= 0) p.arc_weight = f.arc_weight;
   if (f.ng_epochs >= 0) p.ng.epochs = f.ng_epochs;
+  p.keep_order = f.node_order != "off";
+  if (f.shade_min_value >= 0) p.segmentation.shade_min_value = f.shade_min_value;
   p.segmentation.gng.seed = f.seed;
   p.contour_gng.seed = f.seed;
   p.ng.seed = f.seed;
@@ -102,6 +104,14 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--arc-weight", f->arc_weight,
                   "Ordered NG: weight of the arc-length coordinates (default 0.25; 0 = plain 2-D NG)");
   cmd->add_option("--ng-epochs", f->ng_epochs, "Batch neural-gas epochs per tracked frame (default 5)");
+  cmd->add_option("--shade-min-value", f->shade_min_value,
+                  "Shaded faces: pixels of O_c's hue and saturation (within 0.1) count as object down to this V "
+                  "(default 0.2; 0 = off: the tolerance box only)");
+  cmd->add_option("--node-order", f->node_order,
+                  "on: after each NG fit, an order-preserving assignment to the parts' boundaries keeps node "
+                  "order by construction; off: the NG's positions as they are")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd->add_option("--seed", f->seed, "Seed of the GNG and NG input sequences")->capture_default_str();
 }
 

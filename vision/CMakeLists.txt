@@ -1,5 +1,5 @@
 # softbench_vision: segmentation, neural-gas tracking, baselines and metrics (issue 3).
-# Depends on OpenCV and Eigen (and the plain dataset types) only: never on sim/ or MuJoCo.
+# Depends on OpenCV, FFmpeg (video input) and Eigen (and the plain dataset types) only: never on sim/ or MuJoCo.
 softbench_library(vision
   SOURCES
     chan_vese.cc
@@ -12,7 +12,9 @@ softbench_library(vision
     hsv_threshold.cc
     metrics.cc
     neural_gas.cc
+    node_order.cc
     overlay.cc
     polygon.cc
     track_recording.cc
-  PUBLIC_LIBS softbench::common softbench::dataset Eigen3::Eigen ${OpenCV_LIBS})
+    video_decoder.cc
+  PUBLIC_LIBS softbench::common softbench::dataset Eigen3::Eigen ${OpenCV_LIBS} PkgConfig::LIBAV)

@@ -88,6 +88,10 @@ void ColorSegmentationParams::Validate() const {
   if (!(position_weight >= 0)) p << "\n  position_weight = " << position_weight << ", expected >= 0";
   if (!(min_object_chroma > 0 && min_object_chroma < 1))
     p << "\n  min_object_chroma = " << min_object_chroma << ", expected in (0, 1)";
+  if (!(shade_min_value >= 0 && shade_min_value < 1))
+    p << "\n  shade_min_value = " << shade_min_value << ", expected in [0, 1)";
+  if (!(shade_saturation_tolerance >= 0 && shade_saturation_tolerance <= 1))
+    p << "\n  shade_saturation_tolerance = " << shade_saturation_tolerance << ", expected in [0, 1]";
   if (!(min_split_gap > 0 && min_split_gap < 1))
     p << "\n  min_split_gap = " << min_split_gap << ", expected in (0, 1)";
   if (!(hue_group_width > 0 && hue_group_width <= 0.5))
@@ -247,10 +251,16 @@ ColorSegmenter::ColorSegmenter(const HsvColor& color, const ColorSegmentationPar
   params_.Validate();
   // Per-channel lookup tables of "within tolerance of O_c"; a neutral object ignores hue (noise).
   const bool use_hue = color_.s >= 0.1;
+  // Bit 1: the tolerance box; bit 2: the shaded-face box (same hue, saturation floor, darker V).
+  const double shade_s = color_.s - params_.shade_saturation_tolerance;
+  const bool shade = use_hue && params_.shade_min_value > 0 && shade_s >= 0.4;
   for (int b = 0; b < 256; ++b) {
-    lut_h_[b] = (!use_hue || HueDistance(b / 256.0, color_.h) <= params_.tolerance.h) ? 255 : 0;
-    lut_s_[b] = std::fabs(b / 255.0 - color_.s) <= params_.tolerance.s ? 255 : 0;
-    lut_v_[b] = std::fabs(b / 255.0 - color_.v) <= params_.tolerance.v ? 255 : 0;
+    const double h = b / 256.0, x = b / 255.0;
+    const bool hue_ok = !use_hue || HueDistance(h, color_.h) <= params_.tolerance.h;
+    lut_h_[b] = (hue_ok ? 1 : 0) | (hue_ok && shade ? 2 : 0);
+    lut_s_[b] = (std::fabs(x - color_.s) <= params_.tolerance.s ? 1 : 0) | (shade && x >= shade_s ? 2 : 0);
+    lut_v_[b] = (std::fabs(x - color_.v) <= params_.tolerance.v ? 1 : 0) |
+                (shade && x >= params_.shade_min_value && x <= color_.v + params_.tolerance.v ? 2 : 0);
   }
 }
 
@@ -274,7 +284,8 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     const cv::Vec3b* p = out->hsv.ptr<cv::Vec3b>(y);
     uchar* o = out->raw.ptr<uchar>(y);
-    for (int x = roi.x; x < roi.x + roi.width; ++x) o[x] = lut_h_[p[x][0]] & lut_s_[p[x][1]] & lut_v_[p[x][2]];
+    for (int x = roi.x; x < roi.x + roi.width; ++x)
+      o[x] = (lut_h_[p[x][0]] & lut_s_[p[x][1]] & lut_v_[p[x][2]]) ? 255 : 0;
   }
   const auto t1 = Clock::now();
 
@@ -317,10 +328,10 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
     std::vector<std::pair<double, int>> kept;
     for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
       const double a = cv::contourArea(contours[i]) + contours[i].size();
-      if (i == best || (a >= params_.min_area_px && a >= kMinPartFraction * best_area)) {
-        cv::drawContours(out->mask, contours, i, cv::Scalar(255), cv::FILLED);
-        kept.emplace_back(-a, i);
-      }
+      // Smaller regions (>= min_area_px: e.g. a strip of a shaded side face cut off by a finger)
+      // are object in the mask but give no contour part (too small to hold nodes).
+      if (i == best || a >= params_.min_area_px) cv::drawContours(out->mask, contours, i, cv::Scalar(255), cv::FILLED);
+      if (i == best || (a >= params_.min_area_px && a >= kMinPartFraction * best_area)) kept.emplace_back(-a, i);
     }
     std::sort(kept.begin(), kept.end());
     for (const auto& [a, i] : kept) parts.push_back(i);

@@ -55,6 +55,14 @@ struct ColorSegmentationParams {
 
   // --- Every frame ---
   HsvTolerance tolerance;        // box around O_c that counts as object colour
+  // Shaded faces: a face of a saturated object turned away from the light (e.g. a sponge's tilted
+  // side face) keeps O_c's hue and saturation but is much darker than the V tolerance allows. Such
+  // pixels count as object too: hue within tolerance.h, S at least O_c.s - shade_saturation_tolerance,
+  // V from shade_min_value up to the tolerance box. Neutral backgrounds and fingers (S ~ 0) and mixed
+  // rim pixels less than ~40% object fail the saturation floor. Applies only when that floor is at
+  // least 0.4 (saturated objects); shade_min_value = 0 turns it off.
+  double shade_min_value = 0.2;            // [0, 1)
+  double shade_saturation_tolerance = 0.1; // [0, 1]
   int median_ksize = 5;          // median filter aperture, odd, >= 1 (1 = off)
   int close_ksize = 0;           // morphological closing before the median (bridges grid lines), 0 = off
   bool merge_regions = true;     // keep the largest region, holes filled (Section II-B: "merge the

@@ -61,6 +61,11 @@ void ContourTrackerParams::Validate() const {
   if (!(node_spacing_px >= 0)) p << "\n  node_spacing_px = " << node_spacing_px << ", expected >= 0";
   if (min_nodes < 3) p << "\n  min_nodes = " << min_nodes << ", expected >= 3";
   if (motion_min_pixels < 1) p << "\n  motion_min_pixels = " << motion_min_pixels << ", expected >= 1";
+  if (!(order.anchor_px > 0)) p << "\n  order.anchor_px = " << order.anchor_px << ", expected > 0";
+  if (!(order.min_block_fraction >= 0 && order.min_block_fraction <= 1))
+    p << "\n  order.min_block_fraction = " << order.min_block_fraction << ", expected in [0, 1]";
+  if (order.min_block < 1) p << "\n  order.min_block = " << order.min_block << ", expected >= 1";
+  if (order.max_parts < 1) p << "\n  order.max_parts = " << order.max_parts << ", expected >= 1";
   if (!(min_area_ratio > 0 && min_area_ratio <= 1))
     p << "\n  min_area_ratio = " << min_area_ratio << ", expected in (0, 1]";
   std::string problems = p.str();
@@ -234,6 +239,7 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
       settle(ng_.get(), contour_samples);
     }
     if (grid_ng_) settle(grid_ng_.get(), seg_.grid_points);
+    KeepOrder();
   }
   CollectNodes();
   if (params_.method == TrackMethod::kNeuralGas) SetContourFromNodes();
@@ -302,6 +308,7 @@ bool ContourTracker::Fit(const cv::Mat& bgr, long frame) {
       ok = false;
     } else {
       RefitUntilSettled(seg_.contour_points, frame);  // ordered NG: arc coordinates added inside
+      KeepOrder();
       if (grid_ng_ && seg_.grid_points.rows() >= grid_ng_->nodes().rows()) {
         grid_ng_->Fit(seg_.grid_points, static_cast<uint64_t>(frame));
       }
@@ -359,6 +366,15 @@ void ContourTracker::RefitUntilSettled(const PointMatrix& samples, long frame) {
     const float moved = (ng_->nodes() - before).leftCols(2).rowwise().norm().maxCoeff();
     if (moved < (lost_ ? kSettledPx : kRefitPx)) break;
   }
+}
+
+void ContourTracker::KeepOrder() {
+  // Needs ordered boundary chains (ContourPoints::kBoundary); the Sobel edge pixels are unordered.
+  if (!params_.keep_order || params_.segmentation.contour_points != ContourPoints::kBoundary) return;
+  PointMatrix w = ng_->nodes();
+  const NodeOrderResult r = EnforceNodeOrder(seg_.contour_points, seg_.part_starts, &w, order_direction_, params_.order);
+  order_direction_ = r.direction;
+  if (r.moved > 0) ng_->set_nodes(std::move(w));
 }
 
 void ContourTracker::ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out) {

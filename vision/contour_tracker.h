@@ -21,6 +21,7 @@
 #include "vision/color_segmentation.h"
 #include "vision/growing_neural_gas.h"
 #include "vision/neural_gas.h"
+#include "vision/node_order.h"
 #include "vision/polygon.h"
 
 namespace softbench::vision {
@@ -43,6 +44,11 @@ struct ContourTrackerParams {
   // keep their order even across narrow notches such as a finger over the object. 0 = plain 2-D NG.
   // Needs ContourPoints::kBoundary (ordered inputs).
   double arc_weight = 0.25;      // >= 0
+  // Node order by construction (vision/node_order.h): after every NG fit the contour nodes are
+  // related to the parts' boundary chains by an order-preserving assignment, so no two nodes swap
+  // along the contour. false: the NG's positions as they are.
+  bool keep_order = true;
+  NodeOrderParams order;
   int motion_threshold = 8;      // grey levels: a pixel "changed" when |I_t - I_ref| exceeds this
   int motion_min_pixels = 1;     // motion when at least this many pixels changed, >= 1
   bool search_window = true;     // segment in a window around the last object (whole frame if it
@@ -106,6 +112,7 @@ class ContourTracker {
   void UpdateWindow();
   void CollectNodes();
   void ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out);
+  void KeepOrder();
   void RefitUntilSettled(const PointMatrix& samples, long frame);
   bool Fit(const cv::Mat& bgr, long frame);
   dataset::TrackFrame Emit(dataset::TrackStatus status) const;
@@ -123,6 +130,7 @@ class ContourTracker {
   bool ordered_ = false;            // contour NG in 4-D (x, y, arc position)
   double arc_scale_ = 1;            // radius of the arc-position circle of the last inputs, px
   PointMatrix ordered_samples_;     // the last 4-D inputs
+  int order_direction_ = 1;         // node ids along (+1) or against (-1) the traced chains
   int first_area_px_ = 0;
   std::vector<Polygon> contours_;
   Polygon empty_;

@@ -283,10 +283,11 @@ FingerFrame WithFinger(const testing::EllipseScene& s, int length_px) {
 // rounds the corners where the finger's edges meet the rim, and the nodes around the fingertip lag
 // it by up to ~3.3 px while it breaks through the last bridge of the object.
 constexpr double kSplitNodeTolerancePx = 3.5;
-// Known limitation (docs/vision.md): when the fingertip breaks through, one pair of the nodes that
-// were around it may exchange places (two swaps while the bridge thins, one after); the test keeps
-// it from getting worse.
-constexpr int kMaxSplitSwaps = 2;
+// Node order is kept by construction (vision/node_order.h): no swaps, except on the frame where the
+// exact mask still joins the two parts by a 2-px bridge that the 5x5 median has already removed
+// (the tracker sees two parts, the truth one): nodes at the cut lie within 2 px of both sides of the
+// bridge, so their projections onto the exact contour may come out of order there.
+constexpr int kMaxSplitSwapsAtTopologyChange = 2;
 
 TEST(ContourTrackerTest, FitsEveryPartWhileAFingerSplitsTheObject) {
   testing::EllipseScene s;
@@ -304,7 +305,9 @@ TEST(ContourTrackerTest, FitsEveryPartWhileAFingerSplitsTheObject) {
     for (const cv::Point2d& p : nodes)
       EXPECT_LT(ProjectOntoPolygon(p, exact[NearestPart(p, exact)]).distance, kSplitNodeTolerancePx)
           << "finger " << len << " px";
-    EXPECT_LE(CountOrderSwaps(nodes, exact), kMaxSplitSwaps) << "finger " << len << " px";
+    const bool same_parts = static_cast<int>(exact.size()) == t.segmentation().regions;
+    EXPECT_LE(CountOrderSwaps(nodes, exact), same_parts ? 0 : kMaxSplitSwapsAtTopologyChange)
+        << "finger " << len << " px, " << exact.size() << " exact parts, " << t.segmentation().regions << " tracked";
     if (len >= 120) {
       EXPECT_EQ(t.segmentation().regions, 2);
       ASSERT_EQ(exact.size(), 2u);
