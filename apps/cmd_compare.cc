@@ -25,6 +25,7 @@
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "learning/comparison.h"
+#include "learning/contour_resampling.h"
 #include "learning/model_store.h"
 #include "learning/samples.h"
 #include "learning/training_data.h"
@@ -63,6 +64,8 @@ struct CompareFlags {
   bool force = false;
   bool reuse = false;  // an existing compare dataset of the same scene, seed, size, rate and length is used as is
   bool quiet = false;
+  std::string track;       // empty: track the compare run now; else a track.csv of it made beforehand
+  int contour_nodes = -1;  // with --track: its leading contour nodes (-1: the model's, else all)
 };
 
 // Unseen force levels (proximal peak angles, deg) from the trained ones: the midpoint between each
@@ -132,8 +135,10 @@ struct NodePairing {
 
 // Pairs each model node with the nearest compare-track node on the first frames of both sequences
 // (the object at rest, the hand open): the two trackers were started independently, so their node
-// ids need not agree, but both sets are dense on the same rest contour.
-NodePairing PairByNearest(const learning::SampleSet& trained, const dataset::Track& track) {
+// ids need not agree, but both sets are dense on the same rest contour. Model nodes first_model..
+// (all when 0) are paired with compare-track nodes first_track.. only.
+NodePairing PairByNearest(const learning::SampleSet& trained, const dataset::Track& track, int first_model = 0,
+                          int first_track = 0) {
   if (trained.size() == 0) throw InputError("the model's training set is empty");
   const auto first = std::min_element(trained.frames.begin(), trained.frames.end());
   const Eigen::VectorXd rest = trained.outputs.col(first - trained.frames.begin());
@@ -141,17 +146,21 @@ NodePairing PairByNearest(const learning::SampleSet& trained, const dataset::Tra
     throw InputError("the compare track is lost on frame 0; cannot pair its nodes with the model's");
   }
   const std::vector<Point2>& nodes = track.frames[0].nodes;
+  if (first_track >= static_cast<int>(nodes.size()) && first_model < trained.node_count) {
+    throw InputError("the compare track has no nodes beyond its first " + std::to_string(first_track) +
+                     " to pair with the model's " + std::to_string(trained.node_count - first_model) + " grid nodes");
+  }
   NodePairing pairing;
   pairing.method = "nearest in frame 0";
-  for (int k = 0; k < trained.node_count; ++k) {
+  for (int k = first_model; k < trained.node_count; ++k) {
     int best = 0;
     double best_d = std::numeric_limits<double>::infinity();
-    for (size_t j = 0; j < nodes.size(); ++j) {
+    for (size_t j = first_track; j < nodes.size(); ++j) {
       const double d = std::hypot(nodes[j].x - rest(2 * k), nodes[j].y - rest(2 * k + 1));
       if (d < best_d) best_d = d, best = static_cast<int>(j);
     }
     pairing.node.push_back(best);
-    pairing.mean_px += best_d / trained.node_count;
+    pairing.mean_px += best_d / (trained.node_count - first_model);
     pairing.max_px = std::max(pairing.max_px, best_d);
   }
   return pairing;
@@ -346,8 +355,26 @@ void RunCompare(const CompareFlags& flags) {
   if (!truth_track.empty()) {
     track = learning::ReadTrackOrMarkers(truth_track, info.frame_count);
   } else {
-    track = TrackDataset(out, flags.quiet, &contour_nodes);
+    if (flags.track.empty()) {
+      track = TrackDataset(out, flags.quiet, &contour_nodes);
+    } else {
+      // A track of this compare run made beforehand (e.g. by the tracker build that made the training
+      // track): read, not re-tracked.
+      track = dataset::ReadTrack(flags.track);
+      if (track.frames.size() != static_cast<size_t>(info.frame_count)) {
+        throw InputError("--track " + flags.track + " has " + std::to_string(track.frames.size()) +
+                         " frames, the compare run " + std::to_string(info.frame_count));
+      }
+      contour_nodes = flags.contour_nodes >= 0            ? flags.contour_nodes
+                      : model.resampling.enabled()        ? model.resampling.contour_nodes
+                                                          : track.node_count;
+      if (contour_nodes < 3 || contour_nodes > track.node_count) {
+        throw InputError("--contour-nodes = " + std::to_string(contour_nodes) + ", expected 3.." +
+                         std::to_string(track.node_count) + " (the nodes of " + flags.track + ")");
+      }
+    }
   }
+  const int track_file_nodes = track.node_count;  // before grid points are appended
   if (!model.training.grid.empty()) {
     const fs::path truth_grid = TruthCounterpart(model.training.grid, out);
     if (truth_grid.empty()) {
@@ -357,7 +384,36 @@ void RunCompare(const CompareFlags& flags) {
     track = learning::AppendNodes(track, learning::ReadTrackOrMarkers(truth_grid, info.frame_count),
                                   truth_track.empty() ? "track.csv" : truth_track.string(), truth_grid.string());
   }
-  if (!truth_track.empty()) {
+  // A resampling model: the references are the compare run's contours resampled the same way (same
+  // mode, points and centre), so reference node m is the boundary in the direction (or arc position) m,
+  // as the model's output m is. Grid nodes the model passes through are paired as without resampling.
+  const learning::ContourResampling& resampling = model.resampling;
+  learning::ContourResampling compare_resampling;  // the model's, for the compare track's contour nodes
+  std::vector<int> passthrough;                     // compare-track node of each passed-through model node
+  if (resampling.enabled()) {
+    compare_resampling = resampling;
+    compare_resampling.contour_nodes = truth_track.empty() ? contour_nodes : track_file_nodes;
+    compare_resampling.input_nodes = compare_resampling.contour_nodes;
+    const int grid_nodes = resampling.input_nodes - resampling.contour_nodes;
+    if (grid_nodes > 0) {
+      if (!truth_track.empty()) {
+        if (track.node_count - track_file_nodes != grid_nodes) {
+          throw InputError("model " + flags.model + " passes " + std::to_string(grid_nodes) +
+                           " grid nodes through, the compare run has " +
+                           std::to_string(track.node_count - track_file_nodes));
+        }
+        for (int j = 0; j < grid_nodes; ++j) passthrough.push_back(track_file_nodes + j);
+        pairing.method = "resampled, grid nodes: same ids";
+      } else {
+        pairing = PairByNearest(sets.all, track, resampling.points, compare_resampling.contour_nodes);
+        passthrough = pairing.node;
+        pairing.method = "resampled, grid nodes: nearest in frame 0";
+      }
+    } else {
+      pairing.method = "resampled";
+    }
+    for (int k = 0; k < resampling.points; ++k) pairing.node.insert(pairing.node.begin() + k, k);
+  } else if (!truth_track.empty()) {
     // Exact markers keep their ids: node k is node k.
     if (track.node_count != model.node_count) {
       throw InputError("model " + flags.model + " has " + std::to_string(model.node_count) + " nodes, " +
@@ -390,7 +446,11 @@ void RunCompare(const CompareFlags& flags) {
     const int f = query_frames[q];
     raw.col(q) = learning::InputsOf(sensors[f]);
     const dataset::TrackFrame& tf = track.frames[f];
-    if (tf.status != TrackStatus::kLost) {
+    if (tf.status != TrackStatus::kLost && resampling.enabled()) {
+      const std::vector<Point2> contour(tf.nodes.begin(), tf.nodes.begin() + compare_resampling.contour_nodes);
+      tracked[q] = learning::ResampleContour(contour, compare_resampling);
+      for (int node : passthrough) tracked[q].push_back(tf.nodes[node]);
+    } else if (tf.status != TrackStatus::kLost) {
       for (int node : pairing.node) tracked[q].push_back(tf.nodes[node]);
     }
     const cv::Mat mask = cv::imread(paths.Mask(f).string(), cv::IMREAD_GRAYSCALE);
@@ -417,7 +477,9 @@ void RunCompare(const CompareFlags& flags) {
   const learning::ComparisonResult result = learning::CompareWithBaselines(model, sets.train, raw, tracked, exact);
   std::printf("%d queries (squeezing frames; %d with tracked nodes, %d with an exact contour); node pairing: %s",
               result.queries, result.tracked_references, result.exact_references, pairing.method.c_str());
-  if (pairing.method != "same ids") std::printf(" (mean %.2f px, max %.2f px)", pairing.mean_px, pairing.max_px);
+  if (pairing.method.find("nearest") != std::string::npos) {
+    std::printf(" (mean %.2f px, max %.2f px)", pairing.mean_px, pairing.max_px);
+  }
   std::printf("\n  %-20s %10s %10s %10s %10s\n", "px", "tracked", "tracked", "exact", "exact");
   std::printf("  %-20s %10s %10s %10s %10s\n", "predictor", "mean", "Hausdorff", "mean", "Hausdorff");
   PrintRow("network", result.network);
@@ -427,7 +489,9 @@ void RunCompare(const CompareFlags& flags) {
   // model nodes paired with contour nodes alone too.
   std::vector<int> on_contour;
   for (int k = 0; k < model.node_count; ++k) {
-    if (contour_nodes < 0 || pairing.node[k] < contour_nodes) on_contour.push_back(k);
+    const bool contour_node = resampling.enabled() ? k < resampling.points
+                                                   : contour_nodes < 0 || pairing.node[k] < contour_nodes;
+    if (contour_node) on_contour.push_back(k);
   }
   nlohmann::json contour_only;
   const bool has_grid_nodes = static_cast<int>(on_contour.size()) < model.node_count && !on_contour.empty();
@@ -563,6 +627,10 @@ void RunCompare(const CompareFlags& flags) {
     j["per_force_level"] = levels;
     j["exact_reference"] = "outer boundaries of every region of truth/mask (all visible pieces)";
     j["node_pairing"] = {{"method", pairing.method}, {"mean_px", pairing.mean_px}, {"max_px", pairing.max_px}};
+    j["resampling"] = learning::ToString(resampling.mode);
+    j["track"] = !truth_track.empty() ? truth_track.string()
+                 : flags.track.empty() ? (out / "track.csv").string()
+                                       : fs::weakly_canonical(fs::absolute(flags.track)).string();
     j["between_two_forces"] = nlohmann::json::array();
     for (const auto& c : between) j["between_two_forces"].push_back(nlohmann::json::parse(learning::BetweenForcesToJson(c)));
     j["reused_dataset"] = reused;
@@ -596,12 +664,21 @@ void AddCompareCommand(CLI::App& app) {
                 "Use an existing --out dataset of the same scene, seed, size, rate and length instead of simulating "
                 "it again (e.g. for a second model of the same training dataset)");
   cmd->add_flag("--quiet", flags->quiet, "No progress bars");
+  cmd->add_option("--track", flags->track,
+                  "A track.csv of the compare run made beforehand with `softbench track` (e.g. with --reuse, by "
+                  "the tracker that made the training track) instead of tracking it now");
+  cmd->add_option("--contour-nodes", flags->contour_nodes,
+                  "With --track: its first N nodes lie on the contour, the rest are grid nodes (default: the "
+                  "model's resampling count, else all)");
   cmd->callback([flags] {
     if (flags->queries < 1) throw InputError("--queries = " + std::to_string(flags->queries) + ", expected >= 1");
     if (flags->frames == 0 || flags->frames < -1) {
       throw InputError("--frames = " + std::to_string(flags->frames) + ", expected > 0");
     }
     if (flags->reuse && flags->force) throw InputError("--reuse and --force exclude each other");
+    if (!flags->track.empty() && !flags->reuse) {
+      throw InputError("--track needs --reuse (a track of a compare run that exists already)");
+    }
     RunCompare(*flags);
   });
 }

@@ -42,6 +42,9 @@ struct TrainFlags {
   int skip_cycles = 0;
   double min_output_span = 1.0;
   double min_input_span = 50;
+  std::string resample = "none";
+  int resample_points = 64;
+  int contour_nodes = 0;
   std::string out;
 };
 
@@ -68,9 +71,13 @@ void RunTrain(const TrainFlags& flags) {
   // at random, or by whole squeeze cycles (a truly unseen test set).
   const fs::path track_path = ResolveTrack(flags);
   const fs::path grid_path = flags.grid.empty() ? fs::path() : ResolveInDataset(flags, flags.grid);
+  learning::ResampleRequest resample;
+  resample.mode = learning::ParseResampleMode(flags.resample);
+  resample.points = flags.resample_points;
+  resample.contour_nodes = flags.contour_nodes;
   const learning::TrainTestSets sets =
       learning::LoadTrainTestSets(flags.dataset, track_path, learning::ParseSplitMode(flags.split),
-                                  flags.seed, learning::kTestFraction, grid_path, flags.skip_cycles);
+                                  flags.seed, learning::kTestFraction, grid_path, flags.skip_cycles, resample);
   const dataset::DatasetInfo& info = sets.info;
   const learning::SampleSet& train = sets.train;
   const learning::SampleSet& test = sets.test;
@@ -106,6 +113,7 @@ void RunTrain(const TrainFlags& flags) {
   if (!grid_path.empty()) model.training.grid = fs::weakly_canonical(fs::absolute(grid_path)).string();
   model.training.split = flags.split;
   model.training.skip_cycles = flags.skip_cycles;
+  model.resampling = sets.resampling;
   learning::SaveModel(out, model);
 
   std::printf("samples: %d train, %d test (split %s, seed %llu); %d lost frames skipped", train.size(),
@@ -115,6 +123,13 @@ void RunTrain(const TrainFlags& flags) {
     std::printf(", %d frames of the first %d squeeze cycle(s) left out", sets.skipped_frames, flags.skip_cycles);
   }
   std::printf("\n");
+  if (sets.resampling.enabled()) {
+    const learning::ContourResampling& r = sets.resampling;
+    std::printf("contours resampled (%s): %d of %d track nodes -> %d nodes about the centre (%.2f, %.2f) px",
+                learning::ToString(r.mode), r.contour_nodes, r.input_nodes, r.points, r.centre_x, r.centre_y);
+    if (r.input_nodes > r.contour_nodes) std::printf(", %d grid nodes passed through", r.input_nodes - r.contour_nodes);
+    std::printf("\n");
+  }
   std::printf("network: 6 -> %d tanh -> %d linear; %d epochs (%s), %.1f s\n", flags.hidden,
               2 * model.node_count, model.training.epochs, model.training.status.c_str(),
               model.training.seconds);
@@ -307,6 +322,22 @@ void AddLearningCommands(CLI::App& app) {
                     "this wide (a strain gauge that never touches reads offset + noise, ~10 counts; 0 = plain "
                     "min-max, which spreads that noise over the whole input range)")
       ->check(CLI::Range(0.0, 1e8))
+      ->capture_default_str();
+  train->add_option("--resample", train_flags->resample,
+                    "Resample every frame's contour before learning: 'angle' = where rays at fixed angles from "
+                    "a fixed centre (the training set's mean contour centroid) cross it, 'arc' = fixed arc "
+                    "positions from the ray at angle 0, 'none' = the tracked nodes as they are (tracker nodes "
+                    "slide along the contour, so node k is not one material point); stored in the model, "
+                    "compare resamples its references the same way")
+      ->check(CLI::IsMember({"none", "angle", "arc"}))
+      ->capture_default_str();
+  train->add_option("--resample-points", train_flags->resample_points, "Resampled contour nodes (with --resample)")
+      ->check(CLI::Range(3, 100000))
+      ->capture_default_str();
+  train->add_option("--contour-nodes", train_flags->contour_nodes,
+                    "With --resample: the first N track nodes lie on the contour, the rest (grid points) are "
+                    "passed through; 0 = every node of the track file")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   train->add_option("--out", train_flags->out, "Model file to write; default OBJECT.json");
   train->callback([train_flags] { RunTrain(*train_flags); });

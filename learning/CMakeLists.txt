@@ -6,6 +6,7 @@ softbench_library(learning
     comparison.cc
     contour_metrics.cc
     contour_model.cc
+    contour_resampling.cc
     mlp.cc
     model_store.cc
     normalization.cc

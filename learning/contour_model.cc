@@ -35,11 +35,18 @@ void ContourModel::Validate(const std::string& source) const {
     problems.push_back("output normalization has " + std::to_string(output_normalization.size()) +
                        " variables, expected " + std::to_string(s.outputs));
   }
+  if (resampling.enabled() && resampling.OutputNodeCount() != node_count) {
+    problems.push_back("resampling gives " + std::to_string(resampling.OutputNodeCount()) +
+                       " nodes (" + std::to_string(resampling.points) + " resampled + " +
+                       std::to_string(resampling.input_nodes - resampling.contour_nodes) +
+                       " passed through), expected node_count " + std::to_string(node_count));
+  }
   if (!problems.empty()) {
     std::string message = source + ":";
     for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : " ") + problems[i];
     throw InputError(message);
   }
+  resampling.Validate(source);
   input_normalization.Validate(source + " input normalization");
   output_normalization.Validate(source + " output normalization");
 }

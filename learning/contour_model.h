@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "dataset/dataset.h"
+#include "learning/contour_resampling.h"
 #include "learning/mlp.h"
 #include "learning/normalization.h"
 #include "learning/samples.h"
@@ -42,6 +43,9 @@ struct ContourModel {
   Normalization output_normalization;  // node x/y ranges of the training set, px
   TrainingProvenance training;
   std::string software_version;        // software that trained it
+  // How each frame's tracked nodes were turned into the network's K output nodes (kNone: as they are).
+  // Part of what the outputs mean: `compare` resamples its reference nodes the same way.
+  ContourResampling resampling;
 
   // Throws InputError naming `source` and listing every inconsistency between the fields.
   void Validate(const std::string& source) const;

@@ -151,6 +151,14 @@ std::string ModelToJson(const ContourModel& model) {
                    {"train_samples", p.train_samples},
                    {"test_samples", p.test_samples},
                    {"seconds", NumberOrNull(p.seconds)}};
+  if (model.resampling.enabled()) {
+    const ContourResampling& r = model.resampling;
+    j["resampling"] = {{"mode", ToString(r.mode)},
+                       {"points", r.points},
+                       {"input_nodes", r.input_nodes},
+                       {"contour_nodes", r.contour_nodes},
+                       {"centre", {HexFloat(r.centre_x), HexFloat(r.centre_y)}}};
+  }
   j["network"] = {{"inputs", s.inputs},
                   {"hidden", s.hidden},
                   {"outputs", s.outputs},
@@ -221,6 +229,23 @@ ContourModel ModelFromJson(const std::string& text, const std::string& source,
   p.train_samples = Get<int>(t, "train_samples", "training", source);
   p.test_samples = Get<int>(t, "test_samples", "training", source);
   p.seconds = NumberOrNaN(t, "seconds");
+
+  // Resampling of the tracked contours (added within version 1: absent = none).
+  if (j.contains("resampling")) {
+    const json& r = Member(j, "resampling", "", source);
+    ContourResampling& m = model.resampling;
+    try {
+      m.mode = ParseResampleMode(Get<std::string>(r, "mode", "resampling", source));
+    } catch (const InputError& e) {
+      throw InputError(source + ": field 'resampling.mode': " + e.what());
+    }
+    m.points = Get<int>(r, "points", "resampling", source);
+    m.input_nodes = Get<int>(r, "input_nodes", "resampling", source);
+    m.contour_nodes = Get<int>(r, "contour_nodes", "resampling", source);
+    const Eigen::VectorXd centre = HexVector(r, "centre", "resampling", 2, "x, y", source);
+    m.centre_x = centre(0), m.centre_y = centre(1);
+    m.Validate(source);
+  }
 
   // Network: the shape must agree with the header before the weights are read.
   const json& n = Member(j, "network", "", source);

@@ -76,9 +76,12 @@ dataset::Track AppendNodes(const dataset::Track& track, const dataset::Track& ex
   return out;
 }
 
-TrainTestSets LoadTrainTestSets(const fs::path& dataset_dir, const fs::path& track_path,
-                                SplitMode mode, uint64_t seed, double test_fraction,
-                                const fs::path& grid_path, int skip_cycles) {
+namespace {
+
+// Both public overloads: `request` fits a resampling on the training split, `fixed` applies one.
+TrainTestSets LoadSets(const fs::path& dataset_dir, const fs::path& track_path, SplitMode mode, uint64_t seed,
+                       double test_fraction, const fs::path& grid_path, int skip_cycles,
+                       const ResampleRequest* request, const ContourResampling* fixed) {
   // Inputs from the hand, outputs from the tracker, paired frame by frame.
   const dataset::DatasetPaths paths{dataset_dir};
   TrainTestSets sets;
@@ -86,6 +89,7 @@ TrainTestSets LoadTrainTestSets(const fs::path& dataset_dir, const fs::path& tra
   const std::vector<dataset::SensorSample> sensors =
       dataset::ReadSensors(paths.Sensors(), sets.info.frame_count);
   dataset::Track track = ReadTrackOrMarkers(track_path, sets.info.frame_count);
+  const int track_file_nodes = track.node_count;
   if (!grid_path.empty()) {
     track = AppendNodes(track, ReadTrackOrMarkers(grid_path, sets.info.frame_count),
                         track_path.string(), grid_path.string());
@@ -116,15 +120,51 @@ TrainTestSets LoadTrainTestSets(const fs::path& dataset_dir, const fs::path& tra
   } else {
     sets.split = SplitRandom(sets.all.size(), test_fraction, seed);
   }
+  sets.track_nodes = sets.all.node_count;
+
+  // Resampling: node identity from geometry (the centre from the training split only).
+  if (request != nullptr && request->mode != ResampleMode::kNone) {
+    ContourResampling& r = sets.resampling;
+    r.mode = request->mode;
+    r.points = request->points;
+    r.input_nodes = sets.all.node_count;
+    r.contour_nodes = request->contour_nodes > 0 ? request->contour_nodes : track_file_nodes;
+    r.Validate(track_path.string());
+    const dataset::Point2 centre = MeanContourCentroid(sets.all.Subset(sets.split.train), r.contour_nodes);
+    r.centre_x = centre.x, r.centre_y = centre.y;
+  } else if (fixed != nullptr) {
+    sets.resampling = *fixed;
+  }
+  if (sets.resampling.enabled()) {
+    if (sets.resampling.input_nodes != sets.all.node_count) {
+      throw InputError(track_path.string() + " has " + std::to_string(sets.all.node_count) +
+                       " nodes per frame, the resampling expects " + std::to_string(sets.resampling.input_nodes));
+    }
+    sets.all = ResampleSamples(sets.all, sets.resampling);
+  }
   sets.train = sets.all.Subset(sets.split.train);
   sets.test = sets.all.Subset(sets.split.test);
   return sets;
 }
 
+}  // namespace
+
+TrainTestSets LoadTrainTestSets(const fs::path& dataset_dir, const fs::path& track_path, SplitMode mode,
+                                uint64_t seed, double test_fraction, const fs::path& grid_path, int skip_cycles,
+                                const ResampleRequest& resample) {
+  return LoadSets(dataset_dir, track_path, mode, seed, test_fraction, grid_path, skip_cycles, &resample, nullptr);
+}
+
+TrainTestSets LoadTrainTestSets(const fs::path& dataset_dir, const fs::path& track_path, SplitMode mode,
+                                uint64_t seed, double test_fraction, const fs::path& grid_path, int skip_cycles,
+                                const ContourResampling& resampling) {
+  return LoadSets(dataset_dir, track_path, mode, seed, test_fraction, grid_path, skip_cycles, nullptr, &resampling);
+}
+
 TrainTestSets LoadTrainTestSetsOf(const ContourModel& model, const std::string& model_source) {
   const TrainingProvenance& p = model.training;
-  TrainTestSets sets =
-      LoadTrainTestSets(p.dataset, p.track, ParseSplitMode(p.split), p.seed, kTestFraction, p.grid, p.skip_cycles);
+  TrainTestSets sets = LoadTrainTestSets(p.dataset, p.track, ParseSplitMode(p.split), p.seed, kTestFraction, p.grid,
+                                         p.skip_cycles, model.resampling);
   if (sets.train.size() != p.train_samples || sets.test.size() != p.test_samples) {
     throw InputError("model " + model_source + " was trained on " + std::to_string(p.train_samples) +
                      " + " + std::to_string(p.test_samples) + " samples of " + p.dataset +

@@ -32,6 +32,16 @@ struct TrainTestSets {
   Split split;                // indices into `all`
   int lost_frames = 0;        // track frames skipped because the contour was lost
   int skipped_frames = 0;     // usable frames left out with the first skip_cycles squeeze cycles
+  ContourResampling resampling;  // how `all`, `train` and `test` were resampled (kNone: tracked nodes as is)
+  int track_nodes = 0;           // nodes per frame of the track (+ grid) before resampling
+};
+
+// How LoadTrainTestSets resamples the contours (learning/contour_resampling.h).
+struct ResampleRequest {
+  ResampleMode mode = ResampleMode::kNone;
+  int points = 64;         // M resampled contour nodes
+  int contour_nodes = 0;   // leading track nodes on the contour; 0: all nodes of the track file (the
+                           // grid file's nodes, when given, are passed through)
 };
 
 // Exact rim markers (truth/markers.csv of a simulated dataset) as a perfect tracker: node k of every
@@ -53,15 +63,24 @@ dataset::Track AppendNodes(const dataset::Track& track, const dataset::Track& ex
 // Reads DATASET/dataset.json, DATASET/sensors.csv and `track_path` (ReadTrackOrMarkers), appends the
 // points of `grid_path` when it is not empty (ReadTrackOrMarkers + AppendNodes: e.g. a simulated
 // dataset's truth/grid.csv), builds the samples (BuildSamples), leaves out the frames of the first
-// `skip_cycles` squeeze cycles (DetectSqueezeCycles: the object settling into the hand) and splits them. Throws InputError from
-// the readers, BuildSamples and the splits.
+// `skip_cycles` squeeze cycles (DetectSqueezeCycles: the object settling into the hand) and splits them.
+// With a resampling request, the resampling's centre is fitted on the training split
+// (MeanContourCentroid) and every sample is resampled (ResampleSamples) after the split. Throws
+// InputError from the readers, BuildSamples, the splits and the resampling.
 TrainTestSets LoadTrainTestSets(const std::filesystem::path& dataset_dir,
                                 const std::filesystem::path& track_path, SplitMode mode,
                                 uint64_t seed, double test_fraction = kTestFraction,
-                                const std::filesystem::path& grid_path = {}, int skip_cycles = 0);
+                                const std::filesystem::path& grid_path = {}, int skip_cycles = 0,
+                                const ResampleRequest& resample = {});
+// The same with a given (already fitted) resampling, applied as it is.
+TrainTestSets LoadTrainTestSets(const std::filesystem::path& dataset_dir,
+                                const std::filesystem::path& track_path, SplitMode mode,
+                                uint64_t seed, double test_fraction,
+                                const std::filesystem::path& grid_path, int skip_cycles,
+                                const ContourResampling& resampling);
 
 // The same sets a model was trained on, from its provenance (training.dataset, .track, .grid, .split,
-// .seed).
+// .seed, .skip_cycles) and its resampling.
 // Throws InputError when the files are gone or have changed so that the sample counts no longer match
 // the model's ("model m.json was trained on 750 samples, the dataset now gives 740").
 TrainTestSets LoadTrainTestSetsOf(const ContourModel& model, const std::string& model_source);

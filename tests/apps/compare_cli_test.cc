@@ -196,6 +196,22 @@ TEST(CompareCliTest, ScoresUnseenForceLevelsAndDrawsThePicture) {
                                  " --out " + (Root() / "cmp").string());
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_THAT(other.output, HasSubstr("--reuse: " + (Root() / "cmp").string() + " is a dataset of scene round_ball, seed 2, 60 frames"));
+
+  // --resample angle: the compare run's tracked contours are resampled with the model's centre, node m
+  // against node m (no frame-0 pairing); the tracked nodes are every query's reference as before.
+  const CliRun trained = Softbench("train " + data + " --epochs 300 --resample angle --resample-points 24 --out " +
+                                   (Root() / "resampled.json").string());
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  EXPECT_THAT(trained.output, HasSubstr("contours resampled (angle)"));
+  const fs::path sjson = Root() / "resampled_compare.json";
+  const CliRun s = Softbench("compare " + (Root() / "resampled.json").string() + " --frames 60 --quiet --reuse" +
+                             " --out " + (Root() / "cmp").string() + " --json " + sjson.string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const nlohmann::json sj = nlohmann::json::parse(ReadFile(sjson));
+  for (const char* predictor : {"network", "nearest_neighbour", "interpolation"}) ExpectScore(sj, predictor);
+  EXPECT_EQ(sj["node_pairing"]["method"], "resampled");
+  EXPECT_EQ(sj["resampling"], "angle");
+  EXPECT_EQ(sj["tracked_references"], j["tracked_references"]);
   fs::remove_all(Root());
 }
 

@@ -127,6 +127,23 @@ TEST(LearningCliTest, TrainWritesAModelAndReportsBothErrors) {
   EXPECT_EQ(sets.test.size(), 100);
 }
 
+TEST(LearningCliTest, ResampleStoresTheResamplingAndPredictWritesItsNodeCount) {
+  const fs::path dir = MakeDataset("resample");
+  const std::string out = RunSoftbench({"train", dir.string(), "--epochs", "100", "--hidden", "8", "--resample",
+                                        "angle", "--resample-points", "16", "--out", (dir / "m.json").string()});
+  EXPECT_THAT(out, HasSubstr("contours resampled (angle): 10 of 10 track nodes -> 16 nodes about the centre"));
+  const learning::ContourModel m = learning::LoadModel(dir / "m.json", 16);
+  EXPECT_EQ(m.resampling.mode, learning::ResampleMode::kAngle);
+  EXPECT_EQ(m.resampling.input_nodes, kNodes);
+  // The rebuilt sets are resampled with the stored centre: the very training targets.
+  const learning::TrainTestSets sets = learning::LoadTrainTestSetsOf(m, "m.json");
+  EXPECT_EQ(sets.all.node_count, 16);
+  EXPECT_NEAR(learning::NormalizedMse(m, sets.train), m.training.train_mse, 1e-9 * m.training.train_mse);
+  RunSoftbench({"predict", (dir / "m.json").string(), "--p", "1300,1310,1320", "--f", "204,160,171", "--out",
+                (dir / "c.csv").string()});
+  EXPECT_EQ(ReadCsv(dir / "c.csv", {"node", "x", "y"}).rows.size(), 16u);
+}
+
 TEST(LearningCliTest, PredictWritesOneContourForOneReading) {
   const fs::path out = TrainedModel().parent_path() / "contour.csv";
   RunSoftbench({"predict", TrainedModel().string(), "--p", "1300,1310,1320", "--f", "204,160,171", "--out",

@@ -11,3 +11,5 @@ softbench_add_test(learning_baselines_test SOURCES baselines_test.cc LIBS softbe
 softbench_add_test(learning_comparison_test SOURCES comparison_test.cc
   LIBS softbench::learning nlohmann_json::nlohmann_json)
 softbench_add_test(learning_training_data_test SOURCES training_data_test.cc LIBS softbench::learning)
+softbench_add_test(learning_contour_resampling_test SOURCES contour_resampling_test.cc
+  LIBS softbench::learning)
