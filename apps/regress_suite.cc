@@ -46,7 +46,7 @@ json ParseFile(const fs::path& path, const char* what) {
   const std::string text = ReadFile(path);
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
   }
 }

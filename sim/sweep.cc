@@ -189,7 +189,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   json j;
   try {
     j = json::parse(ReadFile(file));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not valid JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(source + ": expected a JSON object");

@@ -99,33 +99,14 @@ FrameSource::FrameSource(const fs::path& input) : input_(input) {
     return;
   }
   kind_ = InputKind::kVideo;
-  // FFmpeg only: the same decoder on every machine (which GStreamer plugins are installed varies, and
-  // on a file that is not a video GStreamer takes seconds and leaks).
-  bool opened = false;
-  double n = 0;
-  try {
-    opened = video_.open(input.string(), cv::CAP_FFMPEG);
-    if (opened) n = video_.get(cv::CAP_PROP_FRAME_COUNT);
-  } catch (const cv::Exception& e) {
-    throw InputError(input.string() + ": cannot open as a video (" + e.err + ")");
-  }
-  if (!opened) throw InputError(input.string() + ": cannot open as a video");
-  // The container's claim, which a corrupt header can make anything (2.97e10): unknown unless sane.
-  frame_count_ = n > 0 && n <= dataset::kMaxFrameCount ? static_cast<int>(n) : -1;
+  video_ = std::make_unique<VideoDecoder>(input);
+  frame_count_ = video_->frame_count();
 }
 
 bool FrameSource::Read(cv::Mat* bgr) {
   std::string where;
   if (kind_ == InputKind::kVideo) {
-    bool read = false;
-    try {
-      read = video_.read(*bgr);
-    } catch (const cv::Exception& e) {
-      // OpenCV's FFmpeg wrapper asserts on some corrupt streams.
-      throw InputError("frame " + std::to_string(next_) + " (" + input_.string() + "): cannot decode the video (" +
-                       e.err + ")");
-    }
-    if (!read || bgr->empty()) {
+    if (!video_->Read(bgr)) {
       if (next_ == 0) throw InputError(input_.string() + ": no frame could be read from the video");
       return false;
     }

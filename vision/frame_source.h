@@ -1,17 +1,18 @@
 #pragma once
 // Frames streamed one at a time from a softbench dataset folder (DIR/dataset.json + DIR/frames/),
 // a folder of PNG/JPEG images (sorted by file name; DIR/frames/ is used when DIR holds no image), or a
-// video file (cv::VideoCapture with its FFmpeg backend). Only the current frame is held, so memory stays flat.
+// video file (FFmpeg, vision/video_decoder.h). Only the current frame is held, so memory stays flat.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "dataset/dataset.h"
+#include "vision/video_decoder.h"
 
 namespace softbench::vision {
 
@@ -27,7 +28,7 @@ inline constexpr int64_t kMaxImagePixels = 8192LL * 8192;  // dataset.json allow
 class FrameSource {
  public:
   // Opens `input`. Throws InputError naming it when it does not exist, is an empty folder or a
-  // folder without images, a dataset with an invalid dataset.json, or a video OpenCV cannot open.
+  // folder without images, a dataset with an invalid dataset.json, or a file FFmpeg cannot open as a video.
   explicit FrameSource(const std::filesystem::path& input);
 
   // Reads the next frame as 8-bit BGR into `bgr`; returns false after the last frame. Throws
@@ -47,7 +48,7 @@ class FrameSource {
   InputKind kind_ = InputKind::kImageFolder;
   std::optional<dataset::DatasetInfo> info_;
   std::vector<std::filesystem::path> files_;
-  cv::VideoCapture video_;
+  std::unique_ptr<VideoDecoder> video_;
   int frame_count_ = -1;
   int next_ = 0;
   cv::Size size_;

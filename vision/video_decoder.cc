@@ -1,0 +1,129 @@
+#include "vision/video_decoder.h"
+
+#include <cstdint>
+#include <string>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/pixdesc.h>
+#include <libswscale/swscale.h>
+}
+
+#include "common/error.h"
+#include "dataset/dataset.h"
+#include "vision/frame_source.h"
+
+namespace softbench::vision {
+namespace {
+
+std::string AvError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+}  // namespace
+
+struct VideoDecoder::Av {
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVPacket* packet = nullptr;
+  AVFrame* frame = nullptr;
+  SwsContext* scaler = nullptr;
+  int stream = -1;
+  bool draining = false;  // end of file: the decoder is giving out the frames it still holds
+
+  ~Av() {
+    sws_freeContext(scaler);
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+    avcodec_free_context(&codec);
+    avformat_close_input(&format);
+  }
+};
+
+VideoDecoder::VideoDecoder(const std::filesystem::path& path) : av_(std::make_unique<Av>()), path_(path) {
+  // Errors are reported here, naming the file and frame; FFmpeg's own log lines would only add noise.
+  av_log_set_level(AV_LOG_QUIET);
+  const std::string name = path.string();
+  auto fail = [&](const std::string& why) { throw InputError(name + ": cannot open as a video (" + why + ")"); };
+  int rc = avformat_open_input(&av_->format, name.c_str(), nullptr, nullptr);
+  if (rc < 0) fail(AvError(rc));
+  rc = avformat_find_stream_info(av_->format, nullptr);
+  if (rc < 0) fail(AvError(rc));
+  const AVCodec* decoder = nullptr;
+  rc = av_find_best_stream(av_->format, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
+  if (rc == AVERROR_DECODER_NOT_FOUND) fail("no decoder for its video codec");
+  if (rc < 0) fail("no video stream");
+  av_->stream = rc;
+  const AVStream* stream = av_->format->streams[rc];
+  av_->codec = avcodec_alloc_context3(decoder);
+  if (av_->codec == nullptr) fail("out of memory");
+  rc = avcodec_parameters_to_context(av_->codec, stream->codecpar);
+  if (rc < 0) fail(AvError(rc));
+  av_->codec->thread_count = 1;  // the same frames on every machine, whatever its core count
+  rc = avcodec_open2(av_->codec, decoder, nullptr);
+  if (rc < 0) fail(AvError(rc));
+  av_->packet = av_packet_alloc();
+  av_->frame = av_frame_alloc();
+  if (av_->packet == nullptr || av_->frame == nullptr) fail("out of memory");
+  // The container's claim, which a corrupt header can make anything: unknown unless sane.
+  if (stream->nb_frames > 0 && stream->nb_frames <= dataset::kMaxFrameCount) {
+    frame_count_ = static_cast<int>(stream->nb_frames);
+  }
+}
+
+VideoDecoder::~VideoDecoder() = default;
+
+bool VideoDecoder::Read(cv::Mat* bgr) {
+  const std::string where = "frame " + std::to_string(frames_decoded_) + " (" + path_.string() + ")";
+  auto fail = [&](const std::string& why) { throw InputError(where + ": cannot decode the video (" + why + ")"); };
+  for (;;) {
+    int rc = avcodec_receive_frame(av_->codec, av_->frame);
+    if (rc == AVERROR_EOF) return false;
+    if (rc == 0) break;
+    if (rc != AVERROR(EAGAIN) || av_->draining) fail(AvError(rc));
+    // The decoder wants more input: the next packet of our stream, or the end-of-stream flush.
+    rc = av_read_frame(av_->format, av_->packet);
+    if (rc == AVERROR_EOF) {
+      av_->draining = true;
+      rc = avcodec_send_packet(av_->codec, nullptr);
+      if (rc < 0 && rc != AVERROR_EOF) fail(AvError(rc));
+      continue;
+    }
+    if (rc < 0) fail(AvError(rc));
+    if (av_->packet->stream_index == av_->stream) rc = avcodec_send_packet(av_->codec, av_->packet);
+    av_packet_unref(av_->packet);
+    if (rc < 0 && rc != AVERROR(EAGAIN)) fail(AvError(rc));
+  }
+
+  // Convert with the frame's own size and format (never the stream header's, which may disagree).
+  const AVFrame& f = *av_->frame;
+  const int64_t width = f.width, height = f.height;
+  if (width <= 0 || height <= 0 || width > kMaxImagePixels || height > kMaxImagePixels ||
+      width * height > kMaxImagePixels) {
+    av_frame_unref(av_->frame);
+    fail("frame of " + std::to_string(width) + "x" + std::to_string(height) +
+         " pixels, expected 1 to 8192x8192 pixels in all");
+  }
+  const auto pixel_format = static_cast<AVPixelFormat>(f.format);
+  const char* format_name = av_get_pix_fmt_name(pixel_format);
+  av_->scaler = sws_getCachedContext(av_->scaler, f.width, f.height, pixel_format, f.width, f.height,
+                                     AV_PIX_FMT_BGR24, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (av_->scaler == nullptr) {
+    av_frame_unref(av_->frame);
+    fail(std::string("pixel format ") + (format_name ? format_name : "unknown") + " cannot be converted");
+  }
+  // A new buffer every frame: callers may still hold the previous one.
+  cv::Mat out(f.height, f.width, CV_8UC3);
+  uint8_t* planes[4] = {out.data, nullptr, nullptr, nullptr};
+  int strides[4] = {static_cast<int>(out.step[0]), 0, 0, 0};
+  sws_scale(av_->scaler, f.data, f.linesize, 0, f.height, planes, strides);
+  av_frame_unref(av_->frame);
+  *bgr = out;
+  ++frames_decoded_;
+  return true;
+}
+
+}  // namespace softbench::vision

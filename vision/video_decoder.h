@@ -1,0 +1,38 @@
+#pragma once
+// Video files decoded frame by frame with FFmpeg's libavformat/libavcodec/libswscale directly.
+// Why not cv::VideoCapture: OpenCV 4.6's FFmpeg wrapper reads past a frame buffer on some corrupt
+// MPEG-4 streams (heap overflow found by tests/fuzz/fuzz_video; reproducer in
+// tests/fuzz/third_party/). Here every decoded frame's size and pixel format are checked before it
+// is converted into a buffer this class allocates, and decoding is single-threaded (deterministic).
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+namespace softbench::vision {
+
+class VideoDecoder {
+ public:
+  // Opens `path` and its best video stream. Throws InputError naming the file when it cannot be
+  // opened as a video, holds no video stream, or its codec has no decoder here.
+  explicit VideoDecoder(const std::filesystem::path& path);
+  ~VideoDecoder();
+  VideoDecoder(const VideoDecoder&) = delete;
+  VideoDecoder& operator=(const VideoDecoder&) = delete;
+
+  // Decodes the next frame into `bgr` (8-bit BGR); false after the last one. Throws InputError naming
+  // the file and the frame when the stream cannot be decoded or a frame's size is out of range.
+  bool Read(cv::Mat* bgr);
+
+  // The container's frame count; -1 when it does not say or says something absurd.
+  int frame_count() const { return frame_count_; }
+
+ private:
+  struct Av;  // FFmpeg state, kept out of this header
+  std::unique_ptr<Av> av_;
+  std::filesystem::path path_;
+  int frame_count_ = -1;
+  int frames_decoded_ = 0;
+};
+
+}  // namespace softbench::vision
