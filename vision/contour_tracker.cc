@@ -85,6 +85,10 @@ void ContourTrackerParams::Validate() const {
 
 ContourTracker::ContourTracker(const ContourTrackerParams& params) : params_(params) {
   params_.Validate();
+  // With node order kept by construction the inputs take interpolated arc positions on every frame
+  // (uniform ones along a single part pulled rim nodes along the rim: oval_ball per-marker error
+  // 13.9 against 12.0 px); without it, uniform ones on single-part frames restore order after merges.
+  uniform_arc_on_one_part_ = !params_.keep_order;
   if (params_.method == TrackMethod::kChanVese) params_.segmentation.detect_grid = false;
 }
 
@@ -398,7 +402,7 @@ void ContourTracker::ArcCoordinates(const PointMatrix& points, const std::vector
   const int K = contour_nodes_;
   out->resize(n, 4);
   const float r = static_cast<float>(arc_scale_);
-  if (part_starts.size() == 2 && n > 0) {
+  if (part_starts.size() == 2 && n > 0 && uniform_arc_on_one_part_) {
     // One part: inputs at uniform arc positions along the traced chain, anchored at node 0's nearest
     // input (so positions continue from frame to frame). This pulls nodes back into order along the
     // whole contour, e.g. after the parts of a split object have merged again.

@@ -130,6 +130,7 @@ class ContourTracker {
   bool ordered_ = false;            // contour NG in 4-D (x, y, arc position)
   double arc_scale_ = 1;            // radius of the arc-position circle of the last inputs, px
   PointMatrix ordered_samples_;     // the last 4-D inputs
+  bool uniform_arc_on_one_part_ = false;  // single-part frames: uniform arc positions (keep_order off)
   int order_direction_ = 1;         // node ids along (+1) or against (-1) the traced chains
   int first_area_px_ = 0;
   std::vector<Polygon> contours_;

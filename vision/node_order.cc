@@ -49,13 +49,14 @@ void PointAt(const PointMatrix& p, const Chain& c, double s, float* x, float* y)
 // Longest strictly increasing subsequence of v (indices into v); among the longest, the one whose
 // steps best match `step` per unit of pos (the nodes' block positions: so that of two swapped nodes
 // the one nearer its place is kept). O(n^2), run only on sequences that are out of order.
-std::vector<int> LongestIncreasing(const std::vector<double>& v, const std::vector<int>& pos, double step) {
+std::vector<int> LongestIncreasing(const std::vector<double>& v, const std::vector<int>& pos, double step,
+                                   double min_step) {
   const int n = static_cast<int>(v.size());
   std::vector<int> len(n, 1), prev(n, -1);
   std::vector<double> cost(n, 0.0);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < i; ++j) {
-      if (!(v[j] < v[i])) continue;
+      if (!(v[i] - v[j] >= std::max(1e-9, min_step * (pos[i] - pos[j])))) continue;
       const double e = v[i] - v[j] - step * (pos[i] - pos[j]);
       const double c = cost[j] + e * e;
       if (len[j] + 1 > len[i] || (len[j] + 1 == len[i] && c < cost[i])) len[i] = len[j] + 1, cost[i] = c, prev[i] = j;
@@ -73,7 +74,7 @@ std::vector<int> LongestIncreasing(const std::vector<double>& v, const std::vect
 // Longest cyclically monotone subsequence of the arc positions `a` (a cyclic sequence, positions in
 // [0, len)) in direction d: returns the kept indices in sequence order starting anywhere.
 std::vector<int> LongestCyclicRun(const std::vector<double>& a, const std::vector<int>& seq, int block_size,
-                                  double len, int d) {
+                                  double len, int d, double min_gap_fraction) {
   const int n = static_cast<int>(a.size());
   if (n <= 1) {
     std::vector<int> all(n);
@@ -86,13 +87,28 @@ std::vector<int> LongestCyclicRun(const std::vector<double>& a, const std::vecto
     if (w < 0) w += len;
     return w;
   };
-  // Fast path: already cyclically monotone (at most one descent, at the wrap).
-  int descents = 0;
-  for (int i = 0; i < n; ++i) descents += value((i + 1) % n, 0) <= value(i, 0);
-  if (descents <= 1) {
-    std::vector<int> all(n);
-    std::iota(all.begin(), all.end(), 0);
-    return all;
+  // Kept nodes must leave room for the nodes between them (in id order): consecutive kept nodes
+  // k positions apart in the block lie at least min_step * k apart along the part, so that nodes
+  // piled up in one place (e.g. NG nodes that lost their inputs) are spread out again.
+  const double min_step = min_gap_fraction * len / std::max(1, block_size);
+  auto room = [&](int i, int j, double w) {  // w: arc from i to j in direction d
+    const int k = (seq[j] - seq[i] + block_size) % block_size;
+    return w >= std::max(1e-9, min_step * (k == 0 ? block_size : k));
+  };
+  // Fast path: already cyclically monotone (at most one descent, at the wrap) with room everywhere.
+  {
+    int descents = 0;
+    bool ok = true;
+    for (int i = 0; i < n && ok; ++i) {
+      const int j = (i + 1) % n;
+      descents += value(j, 0) <= value(i, 0);
+      ok = room(i, j, value(j, i));
+    }
+    if (ok && descents <= 1) {
+      std::vector<int> all(n);
+      std::iota(all.begin(), all.end(), 0);
+      return all;
+    }
   }
   // Every rotation; the values are spread over block positions (seq), so the expected arc step per
   // block position is len / block_size.
@@ -109,7 +125,7 @@ std::vector<int> LongestCyclicRun(const std::vector<double>& a, const std::vecto
       v[j] = value(i, start);
       pos[j] = (seq[i] - seq[start] + block_size) % block_size;
     }
-    std::vector<int> run = LongestIncreasing(v, pos, step);
+    std::vector<int> run = LongestIncreasing(v, pos, step, min_step);
     double c = 0;
     for (size_t r = 1; r < run.size(); ++r) {
       const double e = v[run[r]] - v[run[r - 1]] - step * (pos[run[r]] - pos[run[r - 1]]);
@@ -244,7 +260,8 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
   result.direction = d;
   std::vector<std::vector<int>> kept(m);
   for (int p = 0; p < m; ++p)
-    kept[p] = LongestCyclicRun(cand[p].arc, cand[p].seq, static_cast<int>(blocks[p].size()), chains[p].length(), d);
+    kept[p] = LongestCyclicRun(cand[p].arc, cand[p].seq, static_cast<int>(blocks[p].size()), chains[p].length(), d,
+                                params.min_gap_fraction);
 
   // 3. Every other node: evenly spaced in arc between its kept neighbours.
   for (int p = 0; p < m; ++p) {

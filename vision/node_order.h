@@ -24,6 +24,9 @@ struct NodeOrderParams {
   double min_block_fraction = 0.5;  // each part's block holds at least this fraction of its
                                     // length-proportional share of the nodes (and >= min_block)
   int min_block = 3;
+  // Kept nodes k block positions apart must lie >= min_gap_fraction * k * (part length / block
+  // size) apart along the part: room for the nodes between them (piled-up nodes are spread out).
+  double min_gap_fraction = 0.3;
   int max_parts = 6;             // parts beyond the largest max_parts get no nodes
 };
 
