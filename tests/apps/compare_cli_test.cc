@@ -84,6 +84,9 @@ TEST(CompareCliTest, BadInputIsOneClearLine) {
   const CliRun both = Softbench("compare " + (Root() / "nope.json").string() + out + " --reuse --force");
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_THAT(both.output, StartsWith("error: --reuse and --force exclude each other"));
+  const CliRun track = Softbench("compare " + (Root() / "nope.json").string() + out + " --track t.csv");
+  EXPECT_EQ(track.exit_code, 2);
+  EXPECT_THAT(track.output, StartsWith("error: --track needs --reuse"));
 
   const CliRun missing = Softbench("compare " + (Root() / "nope.json").string() + out);
   EXPECT_EQ(missing.exit_code, 2);
