@@ -116,7 +116,16 @@ std::vector<int> LongestCyclicRun(const std::vector<double>& a, const std::vecto
   double best_cost = 0;
   std::vector<double> v(n);
   const double step = len / std::max(1, block_size);
-  for (int start = 0; start < n; ++start) {
+  // Rotation starts: just after every descent (where a cyclic run can begin) and a few evenly spaced
+  // ones, at most kMaxStarts (each an O(n^2) pass).
+  constexpr int kMaxStarts = 12;
+  std::vector<int> starts;
+  for (int i = 0; i < n && static_cast<int>(starts.size()) < kMaxStarts / 2; ++i)
+    if (value((i + 1) % n, 0) <= value(i, 0)) starts.push_back((i + 1) % n);
+  for (int k = 0; static_cast<int>(starts.size()) < kMaxStarts && k < kMaxStarts; ++k) starts.push_back(k * n / kMaxStarts);
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  for (int start : starts) {
     // Block positions relative to the start (the kept run's arc steps are compared with step per
     // block position).
     std::vector<int> pos(n);
@@ -160,16 +169,27 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
   // Each node's nearest chain sample (part, index, distance).
   std::vector<int> label(K), index(K);
   std::vector<float> dist(K);
+  // Coarse pass over every kCoarse-th sample, then the samples around the best (chains are 0.5 px
+  // apart: the nearest is found to within a pixel at a quarter of the cost).
+  constexpr int kCoarse = 4;
   for (int i = 0; i < K; ++i) {
     const float x = (*nodes)(i, 0), y = (*nodes)(i, 1);
     float best = std::numeric_limits<float>::max();
     for (int p = 0; p < m; ++p) {
       const Chain& c = chains[p];
-      for (int j = 0; j < c.n; ++j) {
+      for (int j = 0; j < c.n; j += kCoarse) {
         const float dx = points(c.begin + j, 0) - x, dy = points(c.begin + j, 1) - y;
         const float d = dx * dx + dy * dy;
         if (d < best) best = d, label[i] = p, index[i] = j;
       }
+    }
+    const Chain& c = chains[label[i]];
+    const int j0 = index[i];
+    for (int o = -kCoarse + 1; o < kCoarse; ++o) {
+      const int j = ((j0 + o) % c.n + c.n) % c.n;
+      const float dx = points(c.begin + j, 0) - x, dy = points(c.begin + j, 1) - y;
+      const float d = dx * dx + dy * dy;
+      if (d < best) best = d, index[i] = j;
     }
     dist[i] = std::sqrt(best);
   }
