@@ -215,8 +215,14 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
     std::vector<std::vector<int>> best(m, std::vector<int>(K + 1)), from(m, std::vector<int>(K + 1));
     int best_score = kNone, best_c0 = 0;
     std::vector<int> best_perm = perm, best_cuts;
+    // The first block starts where the nodes' labels change (an optimal cut lies at a change unless
+    // a minimum size binds): at most K starts, usually a few.
+    std::vector<int> cuts;
+    for (int i = 0; i < K; ++i)
+      if (label[i] != label[(i + K - 1) % K]) cuts.push_back(i);
+    if (cuts.empty()) cuts.push_back(0);
     do {
-      for (int c0 = 0; c0 < K; ++c0) {
+      for (int c0 : cuts) {
         for (int p = 0; p < m; ++p) {
           pre[p][0] = 0;
           for (int t = 0; t < K; ++t) pre[p][t + 1] = pre[p][t] + (label[(c0 + t) % K] == p);
