@@ -6,6 +6,7 @@ softbench_add_test(apps_learning_cli_test
 # The vision subcommands, in-process (apps/cmd_vision.cc compiled in).
 softbench_add_test(apps_vision_cli_test
   SOURCES vision_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_vision.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc
+    ${SOFTBENCH_SOURCE_DIR}/apps/stop_signal.cc
   LIBS softbench::vision softbench::dataset CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # generate and scenes through the real program (exit codes, messages).
 if(SOFTBENCH_BUILD_SIM)
