@@ -1,6 +1,6 @@
 // libFuzzer target: a video file as tracking input (vision/frame_source.h FrameSource on a file that
-// is not a folder, through OpenCV's video backends). The bytes go to a temporary file, as
-// cv::VideoCapture only opens paths; up to four frames are read.
+// is not a folder, decoded by vision/video_decoder.h with FFmpeg). The bytes go to a temporary file,
+// as libavformat opens paths; up to four frames are read.
 #include <unistd.h>
 
 #include <cstddef>
