@@ -12,7 +12,6 @@ extern "C" {
 
 #include "common/error.h"
 #include "dataset/dataset.h"
-#include "vision/frame_source.h"
 
 namespace softbench::vision {
 namespace {
@@ -63,6 +62,8 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& path) : av_(std::make_un
   rc = avcodec_parameters_to_context(av_->codec, stream->codecpar);
   if (rc < 0) fail(AvError(rc));
   av_->codec->thread_count = 1;  // the same frames on every machine, whatever its core count
+  // FFmpeg refuses larger frames before allocating them (a corrupt header can claim any size).
+  av_->codec->max_pixels = kMaxVideoPixels;
   rc = avcodec_open2(av_->codec, decoder, nullptr);
   if (rc < 0) fail(AvError(rc));
   av_->packet = av_packet_alloc();
@@ -101,11 +102,10 @@ bool VideoDecoder::Read(cv::Mat* bgr) {
   // Convert with the frame's own size and format (never the stream header's, which may disagree).
   const AVFrame& f = *av_->frame;
   const int64_t width = f.width, height = f.height;
-  if (width <= 0 || height <= 0 || width > kMaxImagePixels || height > kMaxImagePixels ||
-      width * height > kMaxImagePixels) {
+  if (width <= 0 || height <= 0 || width * height > kMaxVideoPixels) {
     av_frame_unref(av_->frame);
     fail("frame of " + std::to_string(width) + "x" + std::to_string(height) +
-         " pixels, expected 1 to 8192x8192 pixels in all");
+         " pixels, expected 1 to 4096x4096 pixels in all");
   }
   const auto pixel_format = static_cast<AVPixelFormat>(f.format);
   const char* format_name = av_get_pix_fmt_name(pixel_format);

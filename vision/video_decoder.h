@@ -11,6 +11,9 @@
 
 namespace softbench::vision {
 
+// Largest video frame accepted: 4096x4096 pixels in all (4K UHD fits).
+inline constexpr int kMaxVideoPixels = 4096 * 4096;
+
 class VideoDecoder {
  public:
   // Opens `path` and its best video stream. Throws InputError naming the file when it cannot be
