@@ -2,10 +2,12 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/dict.h>
 #include <libavutil/pixdesc.h>
 #include <libswscale/swscale.h>
 }
@@ -49,7 +51,12 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& path) : av_(std::make_un
   auto fail = [&](const std::string& why) { throw InputError(name + ": cannot open as a video (" + why + ")"); };
   int rc = avformat_open_input(&av_->format, name.c_str(), nullptr, nullptr);
   if (rc < 0) fail(AvError(rc));
-  rc = avformat_find_stream_info(av_->format, nullptr);
+  // The stream probe decodes a few frames with decoders of its own: the same size cap for them.
+  const unsigned streams = av_->format->nb_streams;
+  std::vector<AVDictionary*> probe_options(streams, nullptr);
+  for (AVDictionary*& options : probe_options) av_dict_set_int(&options, "max_pixels", kMaxVideoPixels, 0);
+  rc = avformat_find_stream_info(av_->format, streams > 0 ? probe_options.data() : nullptr);
+  for (AVDictionary*& options : probe_options) av_dict_free(&options);
   if (rc < 0) fail(AvError(rc));
   const AVCodec* decoder = nullptr;
   rc = av_find_best_stream(av_->format, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
