@@ -51,6 +51,15 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& path) : av_(std::make_un
   auto fail = [&](const std::string& why) { throw InputError(name + ": cannot open as a video (" + why + ")"); };
   int rc = avformat_open_input(&av_->format, name.c_str(), nullptr, nullptr);
   if (rc < 0) fail(AvError(rc));
+  // The container's header says how large the frames are: refuse oversized ones here, in words. (The
+  // probe below would refuse them too, but FFmpeg only says "Invalid argument" later.)
+  for (unsigned i = 0; i < av_->format->nb_streams; ++i) {
+    const AVCodecParameters& p = *av_->format->streams[i]->codecpar;
+    if (p.codec_type == AVMEDIA_TYPE_VIDEO && int64_t{p.width} * p.height > kMaxVideoPixels) {
+      fail("frames of " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+           " pixels, at most 4096x4096 pixels in all are read");
+    }
+  }
   // The stream probe decodes a few frames with decoders of its own: the same size cap for them.
   const unsigned streams = av_->format->nb_streams;
   std::vector<AVDictionary*> probe_options(streams, nullptr);

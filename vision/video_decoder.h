@@ -17,7 +17,8 @@ inline constexpr int kMaxVideoPixels = 4096 * 4096;
 class VideoDecoder {
  public:
   // Opens `path` and its best video stream. Throws InputError naming the file when it cannot be
-  // opened as a video, holds no video stream, or its codec has no decoder here.
+  // opened as a video, holds no video stream, declares frames over kMaxVideoPixels, or its codec has
+  // no decoder here. Sets FFmpeg's process-wide log level to quiet: errors come back as InputError.
   explicit VideoDecoder(const std::filesystem::path& path);
   ~VideoDecoder();
   VideoDecoder(const VideoDecoder&) = delete;

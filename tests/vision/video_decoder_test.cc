@@ -1,0 +1,146 @@
+// VideoDecoder against clips written here with OpenCV's writer: the frames it gives back are the
+// frames that went in (lossless FFV1), in order, with the container's frame count; a frame over the
+// 4096x4096-pixel cap and a file that is no video are refused with the file's name.
+#include "vision/video_decoder.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "common/error.h"
+
+namespace softbench::vision {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class VideoDecoderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("softbench_video_decoder_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Frame i: a colour gradient and a disc whose position and colour depend on i, so frames
+  // differ from one another everywhere a swap or a shift would show.
+  static cv::Mat Frame(int i, cv::Size size) {
+    cv::Mat bgr(size, CV_8UC3);
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>((x * 7 + i * 20) % 256),
+                                            static_cast<uchar>((y * 5) % 256), static_cast<uchar>(i * 30 % 256));
+      }
+    }
+    cv::circle(bgr, {20 + 9 * i, size.height / 2}, 12, cv::Scalar(255 - 25 * i, 40, 200), cv::FILLED);
+    return bgr;
+  }
+
+  fs::path WriteClip(const std::string& name, int fourcc, cv::Size size, int frames) const {
+    const fs::path path = dir_ / name;
+    cv::VideoWriter writer(path.string(), cv::CAP_FFMPEG, fourcc, 30, size);
+    EXPECT_TRUE(writer.isOpened()) << path;
+    for (int i = 0; i < frames; ++i) writer.write(Frame(i, size));
+    writer.release();
+    return path;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(VideoDecoderTest, LosslessClipDecodesToTheFramesWrittenInOrder) {
+  const cv::Size size(96, 64);
+  const int frames = 8;
+  const fs::path clip = WriteClip("ffv1.avi", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), size, frames);
+  VideoDecoder decoder(clip);
+  EXPECT_EQ(decoder.frame_count(), frames);
+  cv::Mat bgr;
+  for (int i = 0; i < frames; ++i) {
+    ASSERT_TRUE(decoder.Read(&bgr)) << "frame " << i;
+    ASSERT_EQ(bgr.type(), CV_8UC3);
+    ASSERT_EQ(bgr.size(), size);
+    // FFV1 stores OpenCV's BGR losslessly, so every pixel comes back exactly.
+    EXPECT_EQ(cv::norm(bgr, Frame(i, size), cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  EXPECT_FALSE(decoder.Read(&bgr));
+  EXPECT_FALSE(decoder.Read(&bgr)) << "reading past the end stays at the end";
+}
+
+TEST_F(VideoDecoderTest, EachFrameIsItsOwnBuffer) {
+  const cv::Size size(64, 48);
+  const fs::path clip = WriteClip("two.avi", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), size, 2);
+  VideoDecoder decoder(clip);
+  cv::Mat first, second;
+  ASSERT_TRUE(decoder.Read(&first));
+  const cv::Mat kept = first;  // a caller holding on to the previous frame
+  ASSERT_TRUE(decoder.Read(&second));
+  EXPECT_NE(kept.data, second.data);
+  EXPECT_EQ(cv::norm(kept, Frame(0, size), cv::NORM_INF), 0.0);
+}
+
+TEST_F(VideoDecoderTest, LossyClipStaysCloseToTheSource) {
+  const cv::Size size(160, 120);
+  const fs::path clip = WriteClip("mjpg.avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), size, 3);
+  VideoDecoder decoder(clip);
+  cv::Mat bgr;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(decoder.Read(&bgr));
+    cv::Mat diff;
+    cv::absdiff(bgr, Frame(i, size), diff);
+    // JPEG at OpenCV's default quality: a few grey levels on average (chroma subsampling
+    // blurs the disc's edge more).
+    EXPECT_LT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3 * 6.0) << "frame " << i;
+  }
+}
+
+TEST_F(VideoDecoderTest, FramesUpToThePixelCapAreReadLargerOnesRefusedNamingTheFile) {
+  auto write_one_frame = [&](cv::Size size) {
+    const fs::path clip = dir_ / ("plain_" + std::to_string(size.width) + ".avi");
+    cv::VideoWriter writer(clip.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, size);
+    EXPECT_TRUE(writer.isOpened());
+    writer.write(cv::Mat(size, CV_8UC3, cv::Scalar(30, 90, 200)));
+    return clip;
+  };
+  {
+    VideoDecoder at_cap(write_one_frame({4096, 4096}));
+    cv::Mat bgr;
+    ASSERT_TRUE(at_cap.Read(&bgr));
+    EXPECT_EQ(bgr.size(), cv::Size(4096, 4096));
+  }
+  // 4104x4096 is 16.8 M pixels, just over 4096x4096 (the width a multiple of 8 for MJPEG).
+  const fs::path huge = write_one_frame({4104, 4096});
+  try {
+    VideoDecoder decoder(huge);
+    FAIL() << "a 4104x4096 video was opened";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(huge.string()));
+    EXPECT_THAT(e.what(), HasSubstr("frames of 4104x4096 pixels"));
+  }
+}
+
+TEST_F(VideoDecoderTest, FileThatIsNoVideoIsRefusedNamingTheFile) {
+  const fs::path text = dir_ / "notes.avi";
+  {
+    std::ofstream(text) << "these are not the frames you are looking for\n";
+  }
+  try {
+    VideoDecoder decoder(text);
+    FAIL() << "a text file opened as a video";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(text.string()));
+    EXPECT_THAT(e.what(), HasSubstr("cannot open as a video"));
+  }
+}
+
+}  // namespace
+}  // namespace softbench::vision
