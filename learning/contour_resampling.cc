@@ -31,6 +31,27 @@ Point2 RayCrossing(const Point2& c, double dx, double dy, const Point2& a, const
   return {a.x + s * ex, a.y + s * ey};
 }
 
+// The farthest point from c along direction theta where the ray crosses the closed polygon
+// poly[0..n-1]; false when no edge is crossed. *edge_start is the crossed edge's first node.
+bool FarthestRayCrossing(const std::vector<Point2>& poly, int n, const Point2& c, double theta, Point2* crossing,
+                         int* edge_start) {
+  const double dx = std::cos(theta), dy = std::sin(theta);
+  double best_t = -1;
+  for (int i = 0; i < n; ++i) {
+    const Point2& a = poly[i];
+    const Point2& b = poly[(i + 1) % n];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double denom = Cross(ex, ey, dx, dy);
+    if (std::abs(denom) < 1e-12) continue;  // parallel (or a repeated node)
+    const double s = Cross(c.x - a.x, c.y - a.y, dx, dy) / denom;
+    if (s < 0 || s > 1) continue;
+    const Point2 p{a.x + s * ex, a.y + s * ey};
+    const double t = (p.x - c.x) * dx + (p.y - c.y) * dy;
+    if (t > best_t) best_t = t, *crossing = p, *edge_start = i;
+  }
+  return best_t >= 0;
+}
+
 }  // namespace
 
 double RayAngle(int m, int points) { return kTwoPi * (m + 0.5) / points; }
@@ -95,25 +116,6 @@ std::vector<Point2> ResampleContour(const std::vector<Point2>& nodes, const Cont
   // it runs along the fingers' edges inside the object and joins the pieces across them: several
   // crossings per ray, of which the farthest lies on the outer silhouette. A chord between two boundary
   // nodes (a join, or nodes out of order) lies inside the object's convex outline.
-  const auto farthest_crossing = [&](double theta, int* edge_start) {
-    const double dx = std::cos(theta), dy = std::sin(theta);
-    double best_t = -1;
-    Point2 best{c.x, c.y};
-    for (int i = 0; i < n; ++i) {
-      const Point2& a = nodes[i];
-      const Point2& b = nodes[(i + 1) % n];
-      const double ex = b.x - a.x, ey = b.y - a.y;
-      const double denom = Cross(ex, ey, dx, dy);
-      if (std::abs(denom) < 1e-12) continue;  // parallel (or a repeated node)
-      const double s = Cross(c.x - a.x, c.y - a.y, dx, dy) / denom;
-      if (s < 0 || s > 1) continue;
-      const Point2 p{a.x + s * ex, a.y + s * ey};
-      const double t = (p.x - c.x) * dx + (p.y - c.y) * dy;
-      if (t > best_t) best_t = t, best = p, *edge_start = i;
-    }
-    return std::pair<bool, Point2>(best_t >= 0, best);
-  };
-
   std::vector<Point2> out;
   out.reserve(r.OutputNodeCount());
   if (r.mode == ResampleMode::kAngle) {
@@ -130,8 +132,8 @@ std::vector<Point2> ResampleContour(const std::vector<Point2>& nodes, const Cont
     for (int m = 0; m < r.points; ++m) {
       const double theta = RayAngle(m, r.points);
       int edge = 0;
-      const auto [found, p] = farthest_crossing(theta, &edge);
-      if (found) {
+      Point2 p;
+      if (FarthestRayCrossing(nodes, n, c, theta, &p, &edge)) {
         out.push_back(p);
         continue;
       }
@@ -148,29 +150,10 @@ std::vector<Point2> ResampleContour(const std::vector<Point2>& nodes, const Cont
     for (int i = 0; i < n; ++i) area2 += Cross(nodes[i].x, nodes[i].y, nodes[(i + 1) % n].x, nodes[(i + 1) % n].y);
     std::vector<Point2> poly(nodes.begin(), nodes.begin() + n);
     if (area2 < 0) std::reverse(poly.begin(), poly.end());
-    ContourResampling oriented = r;
-    oriented.input_nodes = oriented.contour_nodes = n;
     int edge = 0;
     const double theta0 = RayAngle(0, r.points);
-    auto [found, start] = [&] {
-      // farthest_crossing reads `nodes`; run it on the oriented copy.
-      const double dx = std::cos(theta0), dy = std::sin(theta0);
-      double best_t = -1;
-      Point2 best{c.x, c.y};
-      for (int i = 0; i < n; ++i) {
-        const Point2& a = poly[i];
-        const Point2& b = poly[(i + 1) % n];
-        const double ex = b.x - a.x, ey = b.y - a.y;
-        const double denom = Cross(ex, ey, dx, dy);
-        if (std::abs(denom) < 1e-12) continue;
-        const double s = Cross(c.x - a.x, c.y - a.y, dx, dy) / denom;
-        if (s < 0 || s > 1) continue;
-        const Point2 p{a.x + s * ex, a.y + s * ey};
-        const double t = (p.x - c.x) * dx + (p.y - c.y) * dy;
-        if (t > best_t) best_t = t, best = p, edge = i;
-      }
-      return std::pair<bool, Point2>(best_t >= 0, best);
-    }();
+    Point2 start{c.x, c.y};
+    const bool found = FarthestRayCrossing(poly, n, c, theta0, &start, &edge);
     if (!found) {
       double best_d = std::numeric_limits<double>::infinity();
       for (int i = 0; i < n; ++i) {
