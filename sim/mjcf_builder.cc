@@ -23,7 +23,55 @@ int ShellElementCount(const std::array<int, 3>& count) {
   return count[0] * count[1] * count[2] - (count[0] - 2) * (count[1] - 2) * (count[2] - 2);
 }
 
+// The pedestal's geoms (world-fixed, group 2, palm-dark): a column on the palm and the plate the
+// object stands on.
+std::string PedestalMjcf(const Scene& s) {
+  if (!s.pedestal.enabled) return "";
+  const PedestalSpec& p = s.pedestal;
+  const double cx = s.object.position_m[0], cy = s.object.position_m[1];
+  const double plate_top = kPalmTopZ + p.height_m;
+  const std::string look = "\" group=\"2\" rgba=\"" + std::string(kPedestalRgba) +
+                           "\" contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\"1 0.005 0.0001\""
+                           " solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\"/>\n";
+  std::ostringstream x;
+  x << "    <geom name=\"pedestal_column\" type=\"cylinder\" size=\"" << V(0.6 * p.radius_m) << " "
+    << V(0.5 * (plate_top - 0.004 - kPalmTopZ)) << "\" pos=\"" << V3(cx, cy, 0.5 * (plate_top - 0.004 + kPalmTopZ)) << look;
+  x << "    <geom name=\"pedestal_plate\" type=\"cylinder\" size=\"" << V(p.radius_m) << " 0.002\" pos=\""
+    << V3(cx, cy, plate_top - 0.002) << look;
+  return x.str();
+}
+
+// Connect constraints (to the world, at the element's body origin: the bottom of its sphere) for the
+// bottom-layer elements within glue_radius_m of the plate's centre, from MuJoCo 2.2.2's composite
+// layout: grid point (u, v, w) in [-1, 1]³ scaled by the half extents, normalised for an ellipsoid
+// (the scene reader allows glue on ellipsoids and boxes only).
+std::string GlueMjcf(const Scene& s, const std::array<int, 3>& count) {
+  if (!s.pedestal.enabled || s.pedestal.glue_radius_m <= 0) return "";
+  const ObjectSpec& o = s.object;
+  std::ostringstream x;
+  x << "  <equality>\n";
+  for (int i = 0; i < count[0]; ++i) {
+    for (int j = 0; j < count[1]; ++j) {
+      double g[3] = {2.0 * i / (count[0] - 1) - 1, 2.0 * j / (count[1] - 1) - 1, -1};
+      double n = 1;
+      if (o.shape == "ellipsoid") n = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      const double hx = o.size_m[0] * g[0] / n, hy = o.size_m[1] * g[1] / n;
+      if (std::hypot(hx, hy) > s.pedestal.glue_radius_m) continue;
+      x << "    <connect name=\"glue_" << i << "_" << j << "\" body1=\"B" << i << "_" << j << "_0\" anchor=\"0 0 0\""
+        << " solref=\"0.004 1\"/>\n";
+    }
+  }
+  x << "  </equality>\n";
+  return x.str();
+}
+
 }  // namespace
+
+double PedestalRestCentreZ(const Scene& s) {
+  // The element spheres' outer surface is the element grid (MuJoCo puts each sphere one radius inside
+  // its body); the object stands on the plate with it.
+  return kPalmTopZ + s.pedestal.height_m + s.object.size_m[2];
+}
 
 std::string EncodeGridTexture(int lines, int size_px) {
   cv::Mat tex(size_px, size_px, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -51,7 +99,8 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
   const int njmax = 6 * shell + 1500;
   const int nconmax = 2 * shell + 500;
   const double half_height = spacing * (count[2] - 1) / 2;
-  const double bottom_z = kPalmTopZ + half_height + o.element_radius_m + 0.001;
+  const double bottom_z = s.pedestal.enabled ? PedestalRestCentreZ(s)
+                                             : kPalmTopZ + half_height + o.element_radius_m + 0.001;
   const std::string solref = V(o.stiffness_timeconst_s) + " " + V(o.damping_ratio);
 
   std::ostringstream x;
@@ -86,6 +135,7 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "    <camera name=\"" << kTopCamera << "\" pos=\"" << V3(o.position_m[0], o.position_m[1], kPalmTopZ + s.camera.height_m)
     << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << V(s.camera.fovy_deg) << "\"/>\n"
     << "    <camera name=\"side\" pos=\"0 -0.45 0.12\" xyaxes=\"1 0 0 0 0 1\" fovy=\"30\"/>\n"
+    << PedestalMjcf(s)
     << "    <body name=\"" << kObjectBody << "\" pos=\"" << V3(o.position_m[0], o.position_m[1], bottom_z)
     << "\" euler=\"0 0 " << V(o.yaw_deg * M_PI / 180) << "\">\n"
     << "      <freejoint/>\n"
@@ -93,7 +143,7 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "\" type=\"" << o.shape << "\" count=\"" << count[0] << " " << count[1] << " "
     << count[2] << "\" spacing=\"" << V(spacing) << "\">\n"
     << "        <skin material=\"object\" rgba=\"" << Rgba(o.color) << "\" texcoord=\"" << (o.grid ? "true" : "false")
-    << "\" inflate=\"" << V(o.element_radius_m) << "\" subgrid=\"2\"/>\n"
+    << "\" inflate=\"" << V(SkinInflate(o)) << "\" subgrid=\"2\"/>\n"
     << "        <geom type=\"sphere\" size=\"" << V(o.element_radius_m) << "\" mass=\"" << V(element_mass)
     << "\" friction=\"" << V(o.friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\""
     << " condim=\"3\"/>\n"
@@ -104,6 +154,7 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "      </composite>\n"
     << "    </body>\n"
     << "  </worldbody>\n"
+    << GlueMjcf(s, count)
     << "</mujoco>\n";
   return x.str();
 }

@@ -15,6 +15,12 @@ inline constexpr const char* kGridTexture = "softbench_grid.png";
 // Height of the palm's top face above the world origin, m (models/barrett_bh8.xml).
 inline constexpr double kPalmTopZ = 0.049;
 
+// Colour of the pedestal (as the palm's in models/barrett_bh8.xml): dark, unlike any object.
+inline constexpr const char* kPedestalRgba = "0.12 0.12 0.13 1";
+
+// With scene.pedestal enabled: height of the object's centre standing on the pedestal's plate, m.
+double PedestalRestCentreZ(const Scene& scene);
+
 // The world MJCF for `scene`; `hand_file` is the name under which the hand model is included.
 std::string BuildSceneMjcf(const Scene& scene, const std::string& hand_file);
 

@@ -117,6 +117,10 @@ void Scene::Validate(const std::string& source) const {
     }
   }
   need(o.element_radius_m > 0 && o.element_radius_m < 0.03, "object.element_radius_m", o.element_radius_m, "in (0, 0.03) m");
+  if (o.skin_inflate_m != -1) {
+    need(o.skin_inflate_m >= 0 && o.skin_inflate_m <= o.element_radius_m, "object.skin_inflate_m", o.skin_inflate_m,
+         "in [0, element_radius_m] m");
+  }
   need(o.mass_kg > 0 && o.mass_kg < 5, "object.mass_kg", o.mass_kg, "in (0, 5) kg");
   need(o.stiffness_timeconst_s > 0 && o.stiffness_timeconst_s < 1, "object.stiffness_timeconst_s", o.stiffness_timeconst_s, "in (0, 1) s");
   need(o.coupling_timeconst_s > 0 && o.coupling_timeconst_s < 1, "object.coupling_timeconst_s", o.coupling_timeconst_s, "in (0, 1) s");
@@ -128,6 +132,18 @@ void Scene::Validate(const std::string& source) const {
     need(background.color2[i] >= 0 && background.color2[i] <= 1, "background.color2[" + std::to_string(i) + "]", background.color2[i], "in [0, 1]");
   }
   need(o.grid_lines >= 2 && o.grid_lines <= 20, "object.grid_lines", o.grid_lines, "2..20");
+  if (pedestal.enabled) {
+    need(pedestal.height_m >= 0.01 && pedestal.height_m <= 0.2, "pedestal.height_m", pedestal.height_m, "in [0.01, 0.2] m");
+    // The pedestal must stay under the object, hidden by it from the top camera.
+    const double half_width = std::min(o.size_m[0], o.size_m[1]);
+    need(pedestal.radius_m >= 0.005 && pedestal.radius_m < half_width, "pedestal.radius_m", pedestal.radius_m,
+         "in [0.005, " + Num(half_width) + ") m (under the object: less than its smaller horizontal half size)");
+    need(pedestal.glue_radius_m >= 0 && pedestal.glue_radius_m <= pedestal.radius_m, "pedestal.glue_radius_m",
+         pedestal.glue_radius_m, "in [0, radius_m] m");
+    if (pedestal.glue_radius_m > 0 && o.shape == "cylinder") {
+      problems.push_back("pedestal.glue_radius_m = " + Num(pedestal.glue_radius_m) + ", expected 0 for a cylinder (glue is for ellipsoids and boxes)");
+    }
+  }
   need(camera.height_m > 0.1 && camera.height_m < 3, "camera.height_m", camera.height_m, "in (0.1, 3) m");
   need(camera.fovy_deg > 5 && camera.fovy_deg < 120, "camera.fovy_deg", camera.fovy_deg, "in (5, 120) degrees");
   need(lighting.intensity > 0 && lighting.intensity <= 1.5, "lighting.intensity", lighting.intensity, "in (0, 1.5]");
@@ -203,6 +219,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     o.Read("size_m", x.size_m);
     o.Read("element_spacing_m", x.element_spacing_m);
     o.Read("element_radius_m", x.element_radius_m);
+    o.Read("skin_inflate_m", x.skin_inflate_m);
     o.Read("mass_kg", x.mass_kg);
     o.Read("stiffness_timeconst_s", x.stiffness_timeconst_s);
     o.Read("coupling_timeconst_s", x.coupling_timeconst_s);
@@ -214,6 +231,14 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     o.Read("grid", x.grid);
     o.Read("grid_lines", x.grid_lines);
     o.RejectUnknown();
+  }
+  if (root.Raw("pedestal")) {
+    FieldReader p = root.Child("pedestal");
+    s.pedestal.enabled = true;
+    p.Read("height_m", s.pedestal.height_m);
+    p.Read("radius_m", s.pedestal.radius_m);
+    p.Read("glue_radius_m", s.pedestal.glue_radius_m);
+    p.RejectUnknown();
   }
   {
     FieldReader c = root.Child("camera");

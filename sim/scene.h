@@ -18,6 +18,10 @@ struct ObjectSpec {
   std::array<double, 3> size_m{};         // half extents along x, y, z (radii for an ellipsoid), m
   double element_spacing_m = 0.016;       // distance between neighbouring composite elements, m
   double element_radius_m = 0.006;        // radius of each element sphere, m
+  double skin_inflate_m = -1;             // how far the visible skin lies outside the element grid, m
+                                          // (< 0: element_radius_m). MuJoCo 2.2.2 puts each element
+                                          // sphere one radius inside its body, so the grid is the
+                                          // spheres' outer surface: 0 puts the skin on what the fingers touch
   double mass_kg = 0.05;                  // total mass of the elements, kg
   double stiffness_timeconst_s = 0.01;    // solref time constant of the shape-keeping constraints:
                                           // larger is softer (foam) and smaller stiffer (rubber)
@@ -33,8 +37,25 @@ struct ObjectSpec {
   int grid_lines = 6;                     // lines per direction on the printed grid
 };
 
+// The skin's inflation: skin_inflate_m, or element_radius_m when it is not given.
+inline double SkinInflate(const ObjectSpec& o) { return o.skin_inflate_m < 0 ? o.element_radius_m : o.skin_inflate_m; }
+
 // Composite element counts along x, y, z: size = spacing·(count − 1)/2 on each axis.
 std::array<int, 3> ElementCounts(const ObjectSpec& object);
+
+// An optional rigid stand under the object: a column on the palm and a plate the object stands on,
+// its bottom glued to it, so that an object too large for the fingertips to reach round it has its
+// outline (its widest horizontal section) at the fingertips' height and is held while all three
+// fingers press it from one side (docs/scenes.md). Not part of the object: drawn dark like the palm,
+// never in the object's mask nor counted as hand.
+struct PedestalSpec {
+  bool enabled = false;      // true when the scene has a "pedestal" section
+  double height_m = 0;       // height of the plate's top (the object's lowest point) above the palm's top, m
+  double radius_m = 0;       // plate radius, m (smaller than the object's horizontal half width, so the
+                             // pedestal stays hidden under it in the top view)
+  double glue_radius_m = 0;  // bottom elements within this distance of the plate's centre are glued
+                             // to it (MuJoCo connect constraints), m; 0 = standing loose
+};
 
 struct CameraSpec {
   double height_m = 0.40;  // above the palm centre, looking straight down
@@ -101,6 +122,7 @@ struct Scene {
   std::string name;
   std::string description;
   ObjectSpec object;
+  PedestalSpec pedestal;
   CameraSpec camera;
   LightingSpec lighting;
   BackgroundSpec background;

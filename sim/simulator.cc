@@ -314,8 +314,10 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   s.previous_xpos.assign(s.d->xpos, s.d->xpos + 3 * s.m->nbody);
 
   // The object must stay in the hand: above the palm and near its centre.
+  // On a pedestal the object's centre must also stay above its plate (fallen off it otherwise).
   const std::array<double, 3> c = s.ObjectCentre();
-  if (c[2] < kPalmTopZ || std::hypot(c[0], c[1]) > kEscapeRadius_m) {
+  const double floor_z = scene_.pedestal.enabled ? kPalmTopZ + scene_.pedestal.height_m : kPalmTopZ;
+  if (c[2] < floor_z || std::hypot(c[0], c[1]) > kEscapeRadius_m) {
     throw SimulationError(s.context + ": the object escaped the hand at t = " + std::to_string(t) +
                           " s (centre at " + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
                           std::to_string(c[2]) + " m)");
