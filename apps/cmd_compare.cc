@@ -534,31 +534,96 @@ void RunCompare(const CompareFlags& flags) {
 
   // Per force level (the script cycle each query frame falls in): exact mean error of each predictor.
   std::vector<nlohmann::json> levels;
-  std::printf("  per unseen force level, exact mean px: network / nearest neighbour / interpolation (queries)\n");
+  std::printf("  per unseen force level, exact (and tracked) mean px: network / nearest neighbour / interpolation "
+              "(queries)\n");
   for (size_t level = 0; level < unseen.size(); ++level) {
-    double sums[3] = {0, 0, 0};
-    int n = 0;
+    double sums[3] = {0, 0, 0}, tracked_sums[3] = {0, 0, 0};
+    int n = 0, tracked_n = 0;
     for (int q = 0; q < q_count; ++q) {
       const int cycle = sim::CycleIndexAt(scene.script, query_frames[q] / info.fps);
-      if (static_cast<size_t>(cycle) % unseen.size() != level || exact[q].empty()) continue;
+      if (static_cast<size_t>(cycle) % unseen.size() != level) continue;
+      if (!tracked[q].empty()) {
+        tracked_sums[0] += result.network.tracked_per_query[q].mean_px;
+        tracked_sums[1] += result.nearest_neighbour.tracked_per_query[q].mean_px;
+        tracked_sums[2] += result.interpolation.tracked_per_query[q].mean_px;
+        ++tracked_n;
+      }
+      if (exact[q].empty()) continue;
       sums[0] += result.network.exact_per_query[q].mean_px;
       sums[1] += result.nearest_neighbour.exact_per_query[q].mean_px;
       sums[2] += result.interpolation.exact_per_query[q].mean_px;
       ++n;
     }
     const double mean[3] = {n ? sums[0] / n : NAN, n ? sums[1] / n : NAN, n ? sums[2] / n : NAN};
-    std::printf("    %6.2f deg: %8.3f / %8.3f / %8.3f  (%d)\n", unseen[level], mean[0], mean[1], mean[2], n);
+    double tracked_mean[3];
+    for (int i = 0; i < 3; ++i) tracked_mean[i] = tracked_n ? tracked_sums[i] / tracked_n : NAN;
+    std::printf("    %6.2f deg: %8.3f / %8.3f / %8.3f  (%d); tracked %8.3f / %8.3f / %8.3f  (%d)\n", unseen[level],
+                mean[0], mean[1], mean[2], n, tracked_mean[0], tracked_mean[1], tracked_mean[2], tracked_n);
     const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     levels.push_back({{"peak_deg", unseen[level]},
                       {"queries", n},
                       {"network_exact_mean_px", num(mean[0])},
                       {"nearest_neighbour_exact_mean_px", num(mean[1])},
-                      {"interpolation_exact_mean_px", num(mean[2])}});
+                      {"interpolation_exact_mean_px", num(mean[2])},
+                      {"tracked_queries", tracked_n},
+                      {"network_tracked_mean_px", num(tracked_mean[0])},
+                      {"nearest_neighbour_tracked_mean_px", num(tracked_mean[1])},
+                      {"interpolation_tracked_mean_px", num(tracked_mean[2])}});
   }
 
   std::printf("  queries outside the training input range (> 10 %% of it): %d of %d (", outside_any, q_count);
   for (int i = 0; i < learning::kInputCount; ++i) std::printf("%s%s %d", i ? ", " : "", learning::kInputNames[i], outside[i]);
   std::printf(")\n");
+
+  // How unseen the queries are: each query's distance (normalised inputs) to its nearest training
+  // sample, against the same distance for the model's own held-out test samples. Queries no farther
+  // from the training set than the test samples are, in effect, test samples; the errors are split at
+  // the test set's 90th percentile so the network is also scored where nearest neighbour has no close
+  // training grasp to return.
+  const auto quantile = [](std::vector<double> v, double p) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    return v[static_cast<size_t>(std::lround(p * (v.size() - 1)))];
+  };
+  const std::vector<double>& query_distance = result.predictions.nearest_distance;
+  std::vector<double> test_distance;
+  if (sets.test.size() > 0) {
+    test_distance = learning::PredictWithBaselines(model, sets.train, sets.test.inputs).nearest_distance;
+  }
+  const double test_p90 = quantile(test_distance, 0.9);
+  nlohmann::json coverage;
+  {
+    const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    // Exact mean px of each predictor over the queries nearer (0) and farther (1) than test_p90.
+    double sums[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    int counts[2] = {0, 0};
+    for (int q = 0; q < q_count; ++q) {
+      if (exact[q].empty()) continue;
+      const int far = std::isfinite(test_p90) && query_distance[q] > test_p90;
+      sums[far][0] += result.network.exact_per_query[q].mean_px;
+      sums[far][1] += result.nearest_neighbour.exact_per_query[q].mean_px;
+      sums[far][2] += result.interpolation.exact_per_query[q].mean_px;
+      ++counts[far];
+    }
+    std::printf("  nearest training input (normalised distance): queries median %.4f, p90 %.4f; the model's test "
+                "samples median %.4f, p90 %.4f\n",
+                quantile(query_distance, 0.5), quantile(query_distance, 0.9), quantile(test_distance, 0.5), test_p90);
+    const char* group_name[2] = {"near", "far"};
+    for (int g = 0; g < 2; ++g) {
+      const double mean[3] = {counts[g] ? sums[g][0] / counts[g] : NAN, counts[g] ? sums[g][1] / counts[g] : NAN,
+                              counts[g] ? sums[g][2] / counts[g] : NAN};
+      std::printf("    %s queries (%s the test p90): %d, exact mean px network / NN / interpolation %.3f / %.3f / "
+                  "%.3f\n",
+                  group_name[g], g ? "farther than" : "within", counts[g], mean[0], mean[1], mean[2]);
+      coverage[group_name[g]] = {{"queries", counts[g]},
+                                 {"network_exact_mean_px", num(mean[0])},
+                                 {"nearest_neighbour_exact_mean_px", num(mean[1])},
+                                 {"interpolation_exact_mean_px", num(mean[2])}};
+    }
+    coverage["query_nearest_distance"] = {{"median", num(quantile(query_distance, 0.5))},
+                                          {"p90", num(quantile(query_distance, 0.9))}};
+    coverage["test_nearest_distance"] = {{"median", num(quantile(test_distance, 0.5))}, {"p90", num(test_p90)}};
+  }
 
   // Fig. 11 of the paper: two training grasps with (nearly) the same finger positions and different
   // forces; the network's estimate a quarter and three quarters of the way from one to the other must lie
@@ -625,6 +690,30 @@ void RunCompare(const CompareFlags& flags) {
     for (int i = 0; i < learning::kInputCount; ++i) j["queries_outside_training_range"][learning::kInputNames[i]] = outside[i];
     j["tracked_nodes_vs_exact"] = {{"mean_px", tracker.mean_px}, {"hausdorff_px", tracker.hausdorff_px}};
     j["per_force_level"] = levels;
+    j["coverage"] = coverage;
+    // Per query, for analyses beyond the summary: frame, nearest training frame and input distance, and
+    // each predictor's exact and tracked mean px (null without that reference).
+    {
+      const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      nlohmann::json per_query = {{"frame", query_frames}};
+      std::vector<int> nearest_frame;
+      for (int n : result.predictions.nearest) nearest_frame.push_back(sets.train.frames[n]);
+      per_query["nearest_training_frame"] = nearest_frame;
+      per_query["nearest_distance"] = query_distance;
+      const std::pair<const char*, const learning::PredictorScore*> scores[] = {
+          {"network", &result.network}, {"nearest_neighbour", &result.nearest_neighbour},
+          {"interpolation", &result.interpolation}};
+      for (const auto& [name, score] : scores) {
+        nlohmann::json e = nlohmann::json::array(), t = nlohmann::json::array();
+        for (int q = 0; q < q_count; ++q) {
+          e.push_back(num(score->exact_per_query[q].mean_px));
+          t.push_back(num(score->tracked_per_query[q].mean_px));
+        }
+        per_query[std::string(name) + "_exact_mean_px"] = e;
+        per_query[std::string(name) + "_tracked_mean_px"] = t;
+      }
+      j["per_query"] = per_query;
+    }
     j["exact_reference"] = "outer boundaries of every region of truth/mask (all visible pieces)";
     j["node_pairing"] = {{"method", pairing.method}, {"mean_px", pairing.mean_px}, {"max_px", pairing.max_px}};
     j["resampling"] = learning::ToString(resampling.mode);

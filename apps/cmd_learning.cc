@@ -137,12 +137,19 @@ void RunTrain(const TrainFlags& flags) {
               Sci(model.training.train_mse).c_str(), Sci(model.training.test_mse).c_str(),
               learning::RmsErrorPx(model, train), learning::RmsErrorPx(model, test));
   // What the data allow: contours of (nearly) the same inputs that disagree cannot all be fitted.
-  const learning::RepeatabilityFloor floor = learning::EstimateRepeatabilityFloor(model, sets.all);
-  if (floor.pairs > 0) {
-    std::printf("repeatability floor: %d pairs of samples with inputs within 0.02 (normalised) differ by MSE %s "
-                "(RMS %.2f px); no function of the six inputs fits below it\n",
-                floor.pairs, Sci(floor.normalized_mse).c_str(), floor.rms_px);
+  // An upper estimate of the noise: it includes the contour's change across the pairs' input distances,
+  // so it is given at three radii; where it does not fall as the radius shrinks, it is noise or history
+  // (no function of the six inputs fits below it), where it does, the smallest radius is the closer one.
+  bool header = false;
+  for (const double radius : {0.02, 0.01, 0.005}) {
+    const learning::RepeatabilityFloor floor = learning::EstimateRepeatabilityFloor(model, sets.all, radius);
+    if (floor.pairs == 0) continue;
+    std::printf("%s%d pairs within %g: MSE %s (RMS %.2f px)", header ? "; " : "repeatability floor (upper estimate: pairs "
+                "of samples with inputs within r, normalised): ", floor.pairs, radius, Sci(floor.normalized_mse).c_str(),
+                floor.rms_px);
+    header = true;
   }
+  if (header) std::printf("\n");
   std::printf("wrote %s\n", out.string().c_str());
 }
 

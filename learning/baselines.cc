@@ -1,6 +1,7 @@
 #include "learning/baselines.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "common/error.h"
@@ -41,6 +42,7 @@ ContourPredictions PredictWithBaselines(const ContourModel& model, const SampleS
     }
     if (second < 0) second = first;
     out.nearest.push_back(first);
+    out.nearest_distance.push_back(std::sqrt(d2[first]));
     out.second_nearest.push_back(second);
     out.nearest_neighbour.col(c) = training.outputs.col(first);
 

@@ -19,6 +19,8 @@ struct ContourPredictions {
   std::vector<int> nearest;           // index into the training set of the nearest sample, per query
   std::vector<int> second_nearest;    // index of the second nearest (= nearest with one sample)
   std::vector<double> interpolation_t;  // position along nearest → second nearest, in [0, 1]
+  std::vector<double> nearest_distance;  // Euclidean distance of the query's normalised inputs to the
+                                         // nearest sample's (how far from the training set it lies)
 };
 
 // Distances between inputs are measured after the model's input normalisation, so every input counts

@@ -104,11 +104,14 @@ TrainOutcome TrainContourModel(const SampleSet& train, const SampleSet& test,
 // MSE of the model on `samples` on normalised outputs, the paper's error measure.
 double NormalizedMse(const ContourModel& model, const SampleSet& samples);
 
-// How far the contours of (nearly) the same inputs disagree, the error no function of the six inputs can
-// go below: over every pair of samples whose inputs, normalised with the model's input ranges, lie within
-// `radius` of each other (Euclidean, 6-D), half the mean squared difference of their outputs. For
-// contours = f(inputs) + noise it estimates the noise variance. A recording whose object ends a squeeze
-// elsewhere than it started (a ball that rolls) has a high floor: the same open hand, other contours.
+// How far the contours of (nearly) the same inputs disagree: over every pair of samples whose inputs,
+// normalised with the model's input ranges, lie within `radius` of each other (Euclidean, 6-D), half the
+// mean squared difference of their outputs. For contours = f(inputs) + noise it estimates the noise
+// variance (the error no function of the six inputs can go below) plus the change of f across the
+// pairs' input distances: an upper estimate that falls towards the noise variance as `radius` shrinks
+// (long_blue_sponge's exact markers: 1.7e-4 at 0.02, 7e-5 at 0.005, and a network reached 5.5e-5 train /
+// 8.5e-5 test). A recording whose object ends a squeeze elsewhere than it started (a ball that rolls, a
+// sponge that walks out of the grasp) has a high floor at every radius: the same inputs, other contours.
 struct RepeatabilityFloor {
   int pairs = 0;              // sample pairs within the radius
   double normalized_mse = 0;  // on the model's normalised outputs, comparable to the MSE (NaN: no pair)

@@ -26,6 +26,7 @@ TEST(BaselinesTest, NearestNeighbourReturnsTheTrainingContourOfATrainingInput) {
   const Fixture f;
   const ContourPredictions p = PredictWithBaselines(f.model, f.training, f.training.inputs.col(17));
   EXPECT_EQ(p.nearest[0], 17);
+  EXPECT_DOUBLE_EQ(p.nearest_distance[0], 0.0);
   EXPECT_EQ(p.nearest_neighbour.col(0), f.training.outputs.col(17));
   EXPECT_DOUBLE_EQ(p.interpolation_t[0], 0.0);
   EXPECT_EQ(p.interpolation.col(0), f.training.outputs.col(17));
@@ -44,6 +45,8 @@ TEST(BaselinesTest, InterpolationBlendsTheTwoNearestAlongTheirSegment) {
   EXPECT_EQ(p.nearest[0], 0);
   EXPECT_EQ(p.second_nearest[0], 1);
   EXPECT_NEAR(p.interpolation_t[0], 0.25, 1e-12);
+  // 10 counts off in f1, on the model's normalised scale.
+  EXPECT_NEAR(p.nearest_distance[0], 10 / f.model.input_normalization.span[3], 1e-12);
   const Eigen::VectorXd expected = 0.75 * two.outputs.col(0) + 0.25 * two.outputs.col(1);
   EXPECT_LT((p.interpolation.col(0) - expected).cwiseAbs().maxCoeff(), 1e-9);
 }
