@@ -162,6 +162,14 @@ const std::map<std::string, Fixture>& Fixtures() {
        [](const fs::path& t, const fs::path&) {
          Write(t / "scene.json", R"({"object": {"name": "x", "size_m": [-0.04, 0.04, 0.04]}, "script": {"cycles": [{}]}})");
        }},
+      {"pedestal-height-negative",
+       [](const fs::path& t, const fs::path&) {
+         Write(t / "scene.json", R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "pedestal": {"height_m": -0.05, "radius_m": 0.03}, "script": {"cycles": [{}]}})");
+       }},
+      {"pedestal-wider-than-object",
+       [](const fs::path& t, const fs::path&) {
+         Write(t / "scene.json", R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "pedestal": {"height_m": 0.05, "radius_m": 0.5}, "script": {"cycles": [{}]}})");
+       }},
       {"non-empty-output", [](const fs::path& t, const fs::path&) { Write(t / "out" / "precious.txt", "keep me"); }},
       {"output-under-a-file", [](const fs::path& t, const fs::path&) { Write(t / "file", "x"); }},
       {"empty-folder", [](const fs::path& t, const fs::path&) { fs::create_directories(t / "empty"); }},

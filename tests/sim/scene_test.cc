@@ -87,6 +87,33 @@ TEST(SceneTest, ForceScaleIsValidatedAgainstTheJointRange) {
               HasSubstr("script.cycles[0].peak_deg * finger_scale * force_scale = 160, expected <= 140 degrees"));
 }
 
+TEST(SceneTest, PedestalAndSkinInflateAreValidated) {
+  const auto scene = [](const std::string& object_extra, const std::string& pedestal) {
+    return R"({"object": {"name": "x", "size_m": [0.05, 0.04, 0.04])" + object_extra + "}" +
+           (pedestal.empty() ? "" : ", \"pedestal\": " + pedestal) + R"(, "script": {"cycles": [{"peak_deg": 20}]}})";
+  };
+  EXPECT_EQ(Message(scene("", "")), "");
+  EXPECT_EQ(Message(scene(", \"skin_inflate_m\": 0", R"({"height_m": 0.06, "radius_m": 0.03, "glue_radius_m": 0.02})")), "");
+  const Scene s = ParseScene(scene("", R"({"height_m": 0.06, "radius_m": 0.03, "glue_radius_m": 0.02})"), "ok.json");
+  EXPECT_TRUE(s.pedestal.enabled);
+  EXPECT_DOUBLE_EQ(s.pedestal.height_m, 0.06);
+  EXPECT_DOUBLE_EQ(SkinInflate(s.object), s.object.element_radius_m);  // absent: the element radius
+  EXPECT_FALSE(ParseScene(scene("", ""), "ok.json").pedestal.enabled);
+  EXPECT_THAT(Message(scene("", R"({"height_m": -0.06, "radius_m": 0.03})")),
+              HasSubstr("bad.json: pedestal.height_m = -0.06, expected in [0.01, 0.2] m"));
+  EXPECT_THAT(Message(scene("", R"({"radius_m": 0.03})")), HasSubstr("bad.json: pedestal.height_m = 0, expected in [0.01, 0.2] m"));
+  EXPECT_THAT(Message(scene("", R"({"height_m": 0.06, "radius_m": 0.04})")),
+              HasSubstr("bad.json: pedestal.radius_m = 0.04, expected in [0.005, 0.04) m (under the object"));
+  EXPECT_THAT(Message(scene("", R"({"height_m": 0.06, "radius_m": 0.03, "glue_radius_m": 0.035})")),
+              HasSubstr("bad.json: pedestal.glue_radius_m = 0.035, expected in [0, radius_m] m"));
+  EXPECT_THAT(Message(scene("", R"({"height_m": 0.06, "radius_m": 0.03, "glue": 1})")),
+              HasSubstr("bad.json: unknown field pedestal.glue"));
+  EXPECT_THAT(Message(scene(", \"shape\": \"cylinder\"", R"({"height_m": 0.06, "radius_m": 0.03, "glue_radius_m": 0.02})")),
+              HasSubstr("pedestal.glue_radius_m = 0.02, expected 0 for a cylinder"));
+  EXPECT_THAT(Message(scene(", \"skin_inflate_m\": 0.02", "")),
+              HasSubstr("bad.json: object.skin_inflate_m = 0.02, expected in [0, element_radius_m] m"));
+}
+
 TEST(SceneTest, EmptyScriptIsRejected) {
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}})"),
               HasSubstr("script.cycles is empty"));

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "dataset/truth_checks.h"
 #include "sim/dataset_writer.h"
+#include "sim/mjcf_builder.h"
 #include "sim/scene.h"
 
 namespace softbench::sim {
@@ -66,14 +67,15 @@ TEST(SimulatorTest, SameSceneAndSeedGiveByteIdenticalDatasets) {
 }
 
 TEST(SimulatorTest, FramesAndTruthAgree) {
-  Simulator sim(ShortScene("round_ball", 3), 1);
+  // long_blue_sponge fills the fingers' gap: the distal links lie over its top from the first frame.
+  Simulator sim(ShortScene("long_blue_sponge", 3), 1);
   FrameRecord rec;
   ASSERT_TRUE(sim.Next(&rec));
   EXPECT_EQ(rec.image.size(), cv::Size(160, 120));
   EXPECT_EQ(rec.mask.size(), rec.image.size());
   EXPECT_GT(cv::countNonZero(rec.mask), 1000);
-  // The hand can only hide object pixels, never add them; at rest the fingertips already lie over
-  // the ball, so the silhouette pass (hand left out of the same scene) shows more of it.
+  // The hand can only hide object pixels, never add them; here the fingers already lie over the
+  // sponge, so the silhouette pass (hand left out of the same scene) shows more of it.
   EXPECT_EQ(cv::countNonZero(rec.mask & ~rec.silhouette), 0);
   EXPECT_GT(cv::countNonZero(rec.silhouette & ~rec.mask), 100);
   EXPECT_GT(rec.contour.size(), 50u);
@@ -90,12 +92,40 @@ TEST(SimulatorTest, FramesAndTruthAgree) {
       EXPECT_TRUE(near_hidden.at<unsigned char>(px)) << "marker " << p.id << " hidden away from the hand";
     }
   }
-  EXPECT_GT(hidden, 0);  // the fingertips lie over the ball's rim at rest
+  EXPECT_GT(hidden, 0);  // the distal links lie over the sponge's rim at rest
   EXPECT_LT(hidden, static_cast<int>(rec.markers.size()));
   ASSERT_TRUE(sim.Next(&rec));
   ASSERT_TRUE(sim.Next(&rec));
   EXPECT_FALSE(sim.Next(&rec));
   EXPECT_EQ(rec.frame, 2);
+}
+
+TEST(SimulatorTest, PedestalIsNeitherObjectNorHand) {
+  // round_ball stands on a palm-dark pedestal with the open fingertips outside its outline: at rest
+  // nothing hides it, the pedestal (under it) adds no mask pixel, and the mask is the ball's colour.
+  const Scene scene = ShortScene("round_ball", 2);
+  ASSERT_TRUE(scene.pedestal.enabled);
+  const std::string mjcf = BuildSceneMjcf(scene, "hand.xml");
+  EXPECT_THAT(mjcf, ::testing::HasSubstr("name=\"pedestal_plate\""));
+  EXPECT_THAT(mjcf, ::testing::HasSubstr("<connect name=\"glue_"));
+  Simulator sim(scene, 1);
+  FrameRecord rec;
+  ASSERT_TRUE(sim.Next(&rec));
+  EXPECT_GT(cv::countNonZero(rec.mask), 1000);
+  EXPECT_EQ(cv::countNonZero(rec.mask != rec.silhouette), 0);
+  // F3's open tip touches the outline, so the markers next to it count as hidden (a nearer hand pixel
+  // among their 8 neighbours); all others are visible.
+  int hidden = 0;
+  for (const dataset::LabeledPoint& p : rec.markers) hidden += p.visible ? 0 : 1;
+  EXPECT_LE(hidden, 3);
+  // Mask pixels are orange (the ball), not the pedestal's grey: red well above blue everywhere.
+  for (int y = 0; y < rec.mask.rows; ++y) {
+    for (int x = 0; x < rec.mask.cols; ++x) {
+      if (!rec.mask.at<unsigned char>(y, x)) continue;
+      const cv::Vec3b bgr = rec.image.at<cv::Vec3b>(y, x);
+      ASSERT_GT(int(bgr[2]), int(bgr[0]) + 40) << "mask pixel " << x << "," << y << " is not the ball's colour";
+    }
+  }
 }
 
 TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
