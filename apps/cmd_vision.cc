@@ -48,6 +48,7 @@ struct EvalFlags {
   int contour_nodes = 0;
   std::string track;
   std::string json;
+  std::string per_frame;
   std::string overlay;
   bool force = false;
   bool no_chan_vese = false;
@@ -252,6 +253,18 @@ void RunEval(const EvalFlags& flags) {
     std::printf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px, ev.grid->pairs);
   }
   if (!flags.json.empty()) WriteFileAtomically(flags.json, j.dump(2) + "\n");
+  if (!flags.per_frame.empty()) {
+    // One row per frame: what limits the means (docs/vision.md, "eval").
+    std::string csv = "frame,exact_parts,tracked_parts,hausdorff_ng_px,hausdorff_chan_vese_px,"
+                      "hausdorff_segmentation_px,swaps,marker_mean_px\n";
+    auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(); };
+    for (const vision::FrameScore& f : ev.per_frame) {
+      csv += std::to_string(f.frame) + "," + std::to_string(f.exact_parts) + "," + std::to_string(f.tracked_parts) +
+             "," + num(f.hausdorff_ng) + "," + num(f.hausdorff_chan_vese) + "," + num(f.hausdorff_segmentation) +
+             "," + std::to_string(f.swaps) + "," + num(f.marker_mean) + "\n";
+    }
+    WriteFileAtomically(flags.per_frame, csv);
+  }
 }
 
 }  // namespace
@@ -285,6 +298,9 @@ void AddVisionCommands(CLI::App& app) {
                    "With --track: nodes 0..K-1 are the contour nodes (as `track` prints); default: the "
                    "nodes within 2.5 px of the exact contour on frame 0");
   eval->add_option("--json", eval_flags->json, "Write the results as JSON to this file");
+  eval->add_option("--per-frame", eval_flags->per_frame,
+                   "Write one CSV row per frame (exact and segmented parts, Hausdorff of NG, Chan-Vese and of "
+                   "the segmentation's boundary points, order swaps, per-marker mean) to this file");
   eval->add_option("--overlay", eval_flags->overlay,
                    "Write every frame with its nodes drawn, and trajectories.png, to this folder");
   eval->add_flag("--force", eval_flags->force, "Replace a non-empty --overlay folder");

@@ -167,9 +167,23 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
     // (a finger across the object splits it; docs/vision.md, "Occluded and split objects").
     const std::vector<Polygon> exact_parts = ExternalContours(truth, params.segmentation.min_area_px, kMinPartFraction);
 
+    FrameScore fs;
+    fs.frame = i;
+    fs.exact_parts = static_cast<int>(exact_parts.size());
     // Segmentation error E (eq. 1), proposed and classical, on every frame.
     proposed.Segment(frame, &seg);
     e_proposed.Add(CountPixelErrors(seg.mask, truth));
+    {
+      std::vector<Polygon> seg_parts;
+      for (size_t p = 0; p + 1 < seg.part_starts.size(); ++p) {
+        Polygon q;
+        for (int j = seg.part_starts[p]; j < seg.part_starts[p + 1]; ++j)
+          q.emplace_back(seg.contour_points(j, 0), seg.contour_points(j, 1));
+        if (!q.empty()) seg_parts.push_back(std::move(q));
+      }
+      fs.tracked_parts = static_cast<int>(seg_parts.size());
+      if (!seg_parts.empty() && !exact_parts.empty()) fs.hausdorff_segmentation = Hausdorff(seg_parts, exact_parts);
+    }
     classical.Segment(frame, &seg);
     e_classical.Add(CountPixelErrors(seg.mask, truth));
 
@@ -185,11 +199,15 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
       // polygon in id order; node order is checked along each part.
       Polygon contour;
       for (int id : roles.contour) contour.emplace_back(tf.nodes[id].x, tf.nodes[id].y);
-      if (contour.size() >= 3) r.ng.AddHausdorff(Hausdorff(GroupByNearestPart(contour, exact_parts), exact_parts), diameter);
+      if (contour.size() >= 3) {
+        fs.hausdorff_ng = Hausdorff(GroupByNearestPart(contour, exact_parts), exact_parts);
+        r.ng.AddHausdorff(fs.hausdorff_ng, diameter);
+      }
       const int swaps = CountOrderSwaps(contour, exact_parts);
+      fs.swaps = swaps;
       r.ng.swaps += swaps;
       r.ng.swap_frames += swaps > 0;
-      if (marker_meter) marker_meter->Add(tf.nodes, markers[i]);
+      if (marker_meter) fs.marker_mean = marker_meter->Add(tf.nodes, markers[i]);
       if (grid_meter) grid_meter->Add(tf.nodes, grid[i]);
     }
     // Chan-Vese lost frames are not scored against a stale contour.
@@ -197,9 +215,11 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
       if (cv_status == TrackStatus::kLost || chan_vese->contour().empty() || exact_parts.empty()) {
         cv_stats.lost += cv_status == TrackStatus::kLost || chan_vese->contour().empty();
       } else {
-        cv_stats.AddHausdorff(Hausdorff(chan_vese->contours(), exact_parts), diameter);
+        fs.hausdorff_chan_vese = Hausdorff(chan_vese->contours(), exact_parts);
+        cv_stats.AddHausdorff(fs.hausdorff_chan_vese, diameter);
       }
     }
+    r.per_frame.push_back(fs);
     if (!options.overlay_dir.empty()) {
       cv::Mat pic = frame.clone();
       DrawTrackedNodes(tf, r.overlay_contour_prefix, &pic);

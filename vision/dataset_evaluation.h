@@ -42,6 +42,21 @@ struct TrackingScore {
   double MeanNorm() const { return measured ? hausdorff_norm_sum / measured : NAN; }  // / object diameter
 };
 
+// One frame's scores (DatasetEvaluation::per_frame; `softbench eval --per-frame FILE`), for finding
+// what limits the means: NaN where not measured.
+struct FrameScore {
+  int frame = 0;
+  int exact_parts = 0;         // parts of the exact visible boundary
+  int tracked_parts = 0;       // parts of the proposed segmentation (same size rule)
+  double hausdorff_ng = NAN;   // px, as in TrackingScore
+  double hausdorff_chan_vese = NAN;
+  // Hausdorff between the proposed segmentation's boundary points (the NG's inputs: every part's
+  // chain, as polygons) and the exact boundary: what segmentation alone leaves to any tracker.
+  double hausdorff_segmentation = NAN;
+  int swaps = 0;               // node order swaps (NG)
+  double marker_mean = NAN;    // mean per-marker error of this frame, px
+};
+
 // Per-marker (or per-grid-point) error of the nodes paired with exact points on frame 0, px.
 struct MarkerScore {
   int pairs = 0;                     // nodes paired with a marker
@@ -71,6 +86,7 @@ struct DatasetEvaluation {
   std::optional<MarkerScore> markers;  // rim markers (truth/markers.csv), when measurable
   std::optional<MarkerScore> grid;     // grid points (truth/grid.csv), when measurable
   dataset::Track track;                // the evaluated track, every frame evaluated
+  std::vector<FrameScore> per_frame;   // every frame evaluated
   std::vector<std::string> warnings;   // e.g. "no marker on frame 0: per-marker error not measured"
 };
 
