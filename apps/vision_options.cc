@@ -56,7 +56,7 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   }
   if (grid) {
     p.segmentation.detect_grid = true;
-    p.segmentation.close_ksize = 7;
+    p.segmentation.close_ksize = f.close >= 0 ? f.close : 7;
   }
   if (f.node_spacing >= 0) p.node_spacing_px = f.node_spacing;
   if (f.max_nodes > 0) p.contour_gng.max_nodes = f.max_nodes;
@@ -107,6 +107,9 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--shade-min-value", f->shade_min_value,
                   "Shaded faces: pixels of O_c's hue and saturation (within 0.1) count as object down to this V "
                   "(default 0.2; 0 = off: the tolerance box only)");
+  cmd->add_option("--close", f->close,
+                  "Gridded objects: aperture of the morphological closing that bridges the grid lines before the "
+                  "median (default 7; 0 = off)");
   cmd->add_option("--node-order", f->node_order,
                   "on: after each NG fit, an order-preserving assignment to the parts' boundaries keeps node "
                   "order by construction; off: the NG's positions as they are")

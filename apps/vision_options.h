@@ -28,6 +28,7 @@ struct VisionFlags {
   double arc_weight = -1;     // ordered-NG arc weight
   int ng_epochs = -1;         // batch-NG epochs per frame
   double shade_min_value = -1;  // shaded-face V floor (0 = off)
+  int close = -1;              // --close: grid closing aperture (-1 = default: 7 on gridded objects)
   std::string node_order = "on";  // on: order-preserving assignment after each NG fit; off: NG only
   uint64_t seed = 1;          // seed of the GNG and NG input sequences
 };
