@@ -311,7 +311,28 @@ bool ContourTracker::Fit(const cv::Mat& bgr, long frame) {
     if (seg_.contour_points.rows() < contour_nodes_) {
       ok = false;
     } else {
-      RefitUntilSettled(seg_.contour_points, frame);  // ordered NG: arc coordinates added inside
+      // Thin parts (node_order.h: e.g. a strip of side face) are left out of the NG's inputs: their
+      // length-proportional pull would draw rim nodes off the rim; the order step gives them the few
+      // nodes their outline needs.
+      RestoreThinNodes();
+      const std::vector<int>& starts = seg_.part_starts;
+      std::vector<int> kept_parts;
+      for (size_t q = 0; q + 1 < starts.size(); ++q)
+        if (!params_.keep_order || !IsThinPart(seg_.contour_points, starts, static_cast<int>(q), params_.order))
+          kept_parts.push_back(static_cast<int>(q));
+      if (kept_parts.size() + 1 == starts.size()) {
+        RefitUntilSettled(seg_.contour_points, starts, frame);  // ordered NG: arc coordinates added inside
+      } else {
+        std::vector<int> ng_starts{0};
+        for (int q : kept_parts) ng_starts.push_back(ng_starts.back() + starts[q + 1] - starts[q]);
+        PointMatrix ng_points(ng_starts.back(), 2);
+        for (size_t k = 0; k < kept_parts.size(); ++k) {
+          const int q = kept_parts[k];
+          ng_points.middleRows(ng_starts[k], starts[q + 1] - starts[q]) =
+              seg_.contour_points.middleRows(starts[q], starts[q + 1] - starts[q]);
+        }
+        RefitUntilSettled(ng_points, ng_starts, frame);
+      }
       KeepOrder();
       if (grid_ng_ && seg_.grid_points.rows() >= grid_ng_->nodes().rows()) {
         grid_ng_->Fit(seg_.grid_points, static_cast<uint64_t>(frame));
@@ -355,14 +376,14 @@ void ContourTracker::UpdateWindow() {
   window_ = cv::Rect(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m) & cv::Rect(0, 0, size_.width, size_.height);
 }
 
-void ContourTracker::RefitUntilSettled(const PointMatrix& samples, long frame) {
+void ContourTracker::RefitUntilSettled(const PointMatrix& samples, const std::vector<int>& part_starts, long frame) {
   // kMaxRunsPerFrame NG runs per frame normally; up to kFirstFrameRuns, until settled, when resuming
   // after lost frames (the contour may have changed a lot meanwhile).
   const int max_runs = lost_ ? kFirstFrameRuns : kMaxRunsPerFrame;
   for (int run = 0; run < max_runs; ++run) {
     const PointMatrix before = ng_->nodes();
     if (ordered_) {
-      ArcCoordinates(samples, seg_.part_starts, &ordered_samples_);
+      ArcCoordinates(samples, part_starts, &ordered_samples_);
       ng_->Fit(ordered_samples_, static_cast<uint64_t>(frame) * 1000 + run);
     } else {
       ng_->Fit(samples, static_cast<uint64_t>(frame) * 1000 + run);
@@ -378,7 +399,18 @@ void ContourTracker::KeepOrder() {
   PointMatrix w = ng_->nodes();
   const NodeOrderResult r = EnforceNodeOrder(seg_.contour_points, seg_.part_starts, &w, order_direction_, params_.order);
   order_direction_ = r.direction;
+  // Nodes put on a thin part keep their fitted rows for the next frame's NG (RestoreThinNodes).
+  thin_nodes_ = r.thin_nodes;
+  thin_rows_.resize(static_cast<int>(thin_nodes_.size()), ng_->nodes().cols());
+  for (size_t k = 0; k < thin_nodes_.size(); ++k) thin_rows_.row(static_cast<int>(k)) = ng_->nodes().row(thin_nodes_[k]);
   if (r.moved > 0) ng_->set_nodes(std::move(w));
+}
+
+void ContourTracker::RestoreThinNodes() {
+  if (thin_nodes_.empty()) return;
+  PointMatrix w = ng_->nodes();
+  for (size_t k = 0; k < thin_nodes_.size(); ++k) w.row(thin_nodes_[k]) = thin_rows_.row(static_cast<int>(k));
+  ng_->set_nodes(std::move(w));
 }
 
 void ContourTracker::ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out) {

@@ -113,7 +113,8 @@ class ContourTracker {
   void CollectNodes();
   void ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out);
   void KeepOrder();
-  void RefitUntilSettled(const PointMatrix& samples, long frame);
+  void RestoreThinNodes();
+  void RefitUntilSettled(const PointMatrix& samples, const std::vector<int>& part_starts, long frame);
   bool Fit(const cv::Mat& bgr, long frame);
   dataset::TrackFrame Emit(dataset::TrackStatus status) const;
 
@@ -132,6 +133,11 @@ class ContourTracker {
   PointMatrix ordered_samples_;     // the last 4-D inputs
   bool uniform_arc_on_one_part_ = false;  // single-part frames: uniform arc positions (keep_order off)
   int order_direction_ = 1;         // node ids along (+1) or against (-1) the traced chains
+  // Nodes the order step placed on thin parts (node_order.h) on the last fitted frame, and their NG
+  // rows as fitted on the largest part's boundary: the NG goes on fitting them there (so the nodes
+  // beside them keep their material points), while the output shows them on the thin part.
+  std::vector<int> thin_nodes_;
+  PointMatrix thin_rows_;
   int first_area_px_ = 0;
   std::vector<Polygon> contours_;
   Polygon empty_;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include <opencv2/imgproc.hpp>
+
 namespace softbench::vision {
 namespace {
 
@@ -149,7 +151,48 @@ std::vector<int> LongestCyclicRun(const std::vector<double>& a, const std::vecto
   return best;
 }
 
+// Twice the signed area of the closed chain (shoelace).
+double TwiceArea(const PointMatrix& p, int begin, int end) {
+  double a = 0;
+  for (int i = begin; i < end; ++i) {
+    const int j = i + 1 < end ? i + 1 : begin;
+    a += static_cast<double>(p(i, 0)) * p(j, 1) - static_cast<double>(p(j, 0)) * p(i, 1);
+  }
+  return a;
+}
+
+// Arc positions (along the chain, ascending) of the vertices of the chain simplified to within
+// `tolerance` px (Douglas-Peucker on the closed chain).
+std::vector<double> OutlineVertices(const PointMatrix& p, const Chain& c, double tolerance) {
+  std::vector<cv::Point2f> pts(c.n);
+  for (int i = 0; i < c.n; ++i) pts[i] = {p(c.begin + i, 0), p(c.begin + i, 1)};
+  std::vector<cv::Point2f> out;
+  cv::approxPolyDP(pts, out, tolerance, true);
+  // approxPolyDP returns points of the chain; find their indices (in chain order).
+  std::vector<double> arcs;
+  int j = 0;
+  for (const cv::Point2f& q : out) {
+    for (int k = 0; k < c.n; ++k, j = (j + 1) % c.n)
+      if (pts[j] == q) break;
+    arcs.push_back(c.cum[j]);
+  }
+  std::sort(arcs.begin(), arcs.end());
+  arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
+  return arcs;
+}
+
 }  // namespace
+
+bool IsThinPart(const PointMatrix& points, const std::vector<int>& part_starts, int p, const NodeOrderParams& params) {
+  if (!(params.thin_width_fraction > 0) || p < 1 || p + 1 >= static_cast<int>(part_starts.size())) return false;
+  auto width = [&](int q) {
+    const int b = part_starts[q], e = part_starts[q + 1];
+    if (e - b < 3) return 0.0;
+    const Chain c = MakeChain(points, b, e);
+    return c.length() > 0 ? std::abs(TwiceArea(points, b, e)) / c.length() : 0.0;
+  };
+  return width(p) < params.thin_width_fraction * width(0);
+}
 
 NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* nodes,
                                  int direction_hint, const NodeOrderParams& params) {
@@ -169,6 +212,7 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
   // Each node's nearest chain sample (part, index, distance).
   std::vector<int> label(K), index(K);
   std::vector<float> dist(K);
+  std::vector<float> part_dist(static_cast<size_t>(K) * m, std::numeric_limits<float>::max());  // squared, coarse
   // Coarse pass over every kCoarse-th sample, then the samples around the best (chains are 0.5 px
   // apart: the nearest is found to within a pixel at a quarter of the cost).
   constexpr int kCoarse = 4;
@@ -180,6 +224,7 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
       for (int j = 0; j < c.n; j += kCoarse) {
         const float dx = points(c.begin + j, 0) - x, dy = points(c.begin + j, 1) - y;
         const float d = dx * dx + dy * dy;
+        if (d < part_dist[i * m + p]) part_dist[i * m + p] = d;
         if (d < best) best = d, label[i] = p, index[i] = j;
       }
     }
@@ -202,7 +247,25 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
     const double share = total > 0 ? K * chains[p].length() / total : double(K) / m;
     mins[p] = std::max(params.min_block, static_cast<int>(std::lround(params.min_block_fraction * share)));
   }
-  if (std::accumulate(mins.begin(), mins.end(), 0) > K) std::fill(mins.begin(), mins.end(), std::max(1, K / m));
+  // Thin parts (not the largest): as many nodes as their outline has vertices, no more.
+  std::vector<int> maxs(m, K);
+  std::vector<std::vector<double>> vertices(m);
+  std::vector<bool> thin(m, false);
+  for (int p = 1; p < m; ++p) {
+    const Chain& c = chains[p];
+    if (!IsThinPart(points, part_starts, p, params)) continue;
+    thin[p] = true;
+    vertices[p] = OutlineVertices(points, c, params.thin_tolerance_px);
+    const double share = total > 0 ? K * c.length() / total : double(K) / m;
+    const int n = std::clamp(static_cast<int>(vertices[p].size()), params.min_block,
+                             std::max(params.min_block, static_cast<int>(std::lround(share))));
+    mins[p] = maxs[p] = n;
+  }
+  if (std::accumulate(mins.begin(), mins.end(), 0) > K) {
+    std::fill(mins.begin(), mins.end(), std::max(1, K / m));
+    std::fill(maxs.begin(), maxs.end(), K);
+    std::fill(thin.begin(), thin.end(), false);
+  }
   std::vector<std::vector<int>> blocks(m);  // node ids per part, in id order (cyclic)
   if (m == 1) {
     blocks[0].resize(K);
@@ -210,32 +273,79 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
   } else {
     std::vector<int> perm(m);
     std::iota(perm.begin(), perm.end(), 0);
-    constexpr int kNone = std::numeric_limits<int>::min() / 4;
-    std::vector<std::vector<int>> pre(m, std::vector<int>(K + 1));
-    std::vector<std::vector<int>> best(m, std::vector<int>(K + 1)), from(m, std::vector<int>(K + 1));
-    int best_score = kNone, best_c0 = 0;
+    // Score: nodes kept on the part they lie on; ties (e.g. a thin part no node lies on yet) broken
+    // by the nodes' distances to their block's part (at most 0.1 in all, below one node).
+    constexpr double kNone = -1e300;
+    // (For a thin part, plus a tenth of the distance to its centre: of nodes equally near it, those
+    // facing its middle, so that the largest part gives up no nodes round its corners.)
+    const double tie = 1e-3 / std::max(1, K);
+    std::vector<cv::Point2d> centre(m);
+    for (int p = 0; p < m; ++p) {
+      const Chain& c = chains[p];
+      for (int j = 0; j < c.n; ++j) centre[p] += cv::Point2d(points(c.begin + j, 0), points(c.begin + j, 1));
+      centre[p] *= 1.0 / std::max(1, c.n);
+    }
+    std::vector<std::vector<double>> pre(m, std::vector<double>(K + 1));
+    std::vector<std::vector<double>> best(m, std::vector<double>(K + 1));
+    std::vector<std::vector<int>> from(m, std::vector<int>(K + 1));
+    double best_score = kNone;
+    int best_c0 = 0;
     std::vector<int> best_perm = perm, best_cuts;
     // The first block starts where the nodes' labels change (an optimal cut lies at a change unless
     // a minimum size binds): at most K starts, usually a few.
     std::vector<int> cuts;
     for (int i = 0; i < K; ++i)
       if (label[i] != label[(i + K - 1) % K]) cuts.push_back(i);
+    // A thin part's block (ending just before a cut, when the largest part's block starts there)
+    // may lie where no label changes: round the node nearest to it.
+    for (int p = 1; p < m; ++p) {
+      if (!thin[p]) continue;
+      double cx = 0, cy = 0;
+      const Chain& c = chains[p];
+      for (int j = 0; j < c.n; ++j) cx += points(c.begin + j, 0), cy += points(c.begin + j, 1);
+      cx /= std::max(1, c.n), cy /= std::max(1, c.n);
+      auto near = [&](int i) {
+        return std::sqrt(static_cast<double>(part_dist[i * m + p])) +
+               0.1 * std::hypot((*nodes)(i, 0) - cx, (*nodes)(i, 1) - cy);
+      };
+      int nearest = 0;
+      for (int i = 1; i < K; ++i)
+        if (near(i) < near(nearest)) nearest = i;
+      for (int o = 1; o <= maxs[p]; ++o) cuts.push_back((nearest + o) % K);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
     if (cuts.empty()) cuts.push_back(0);
     do {
       for (int c0 : cuts) {
         for (int p = 0; p < m; ++p) {
           pre[p][0] = 0;
-          for (int t = 0; t < K; ++t) pre[p][t + 1] = pre[p][t] + (label[(c0 + t) % K] == p);
+          for (int t = 0; t < K; ++t) {
+            const int id = (c0 + t) % K;
+            double d = std::sqrt(static_cast<double>(part_dist[id * m + p]));
+            if (thin[p]) d += 0.1 * std::hypot((*nodes)(id, 0) - centre[p].x, (*nodes)(id, 1) - centre[p].y);
+            d = std::min(100.0, d);
+            pre[p][t + 1] = pre[p][t] + (label[id] == p) - tie * d;
+          }
         }
         for (int k = 0; k < m; ++k) {
           const int q = perm[k];
-          int run_max = kNone, run_arg = -1;
+          double run_max = kNone;
+          int run_arg = -1;
           for (int t = 0; t <= K; ++t) {
-            // Block k covers [t', t) with t - t' >= mins[q].
+            // Block k covers [t', t) with mins[q] <= t - t' <= maxs[q].
             const int tp = t - mins[q];
-            if (tp >= 0) {
-              const int cand = k == 0 ? (tp == 0 ? 0 : kNone) : best[k - 1][tp];
-              if (cand > kNone && cand - pre[q][tp] > run_max) run_max = cand - pre[q][tp], run_arg = tp;
+            if (maxs[q] >= K) {
+              if (tp >= 0) {
+                const double cand = k == 0 ? (tp == 0 ? 0 : kNone) : best[k - 1][tp];
+                if (cand > kNone && cand - pre[q][tp] > run_max) run_max = cand - pre[q][tp], run_arg = tp;
+              }
+            } else {
+              run_max = kNone, run_arg = -1;
+              for (int u = std::max(0, t - maxs[q]); u <= tp; ++u) {
+                const double cand = k == 0 ? (u == 0 ? 0 : kNone) : best[k - 1][u];
+                if (cand > kNone && cand - pre[q][u] > run_max) run_max = cand - pre[q][u], run_arg = u;
+              }
             }
             best[k][t] = run_max > kNone ? run_max + pre[q][t] : kNone;
             from[k][t] = run_arg;
@@ -263,6 +373,7 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
   };
   std::vector<Anchors> cand(m);
   for (int p = 0; p < m; ++p) {
+    if (thin[p]) continue;  // placed on its outline's vertices
     for (int q = 0; q < static_cast<int>(blocks[p].size()); ++q) {
       const int id = blocks[p][q];
       if (label[id] == p && dist[id] <= params.anchor_px) {
@@ -298,6 +409,47 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
     const Chain& chain = chains[p];
     const double len = chain.length();
     for (int id : block) result.relabelled += label[id] != p;
+    if (thin[p]) {
+      // The block's nodes on the outline's vertices (more nodes than vertices: the longest gaps
+      // split; fewer: an even subset), in the direction d, in the rotation nearest the nodes.
+      ++result.thin_parts;
+      result.thin_nodes.insert(result.thin_nodes.end(), block.begin(), block.end());
+      std::vector<double> t = vertices[p];
+      if (t.empty()) t.push_back(0.0);
+      while (static_cast<int>(t.size()) < c) {
+        int g = 0;
+        double gl = -1;
+        for (int i = 0; i < static_cast<int>(t.size()); ++i) {
+          const double next = i + 1 < static_cast<int>(t.size()) ? t[i + 1] : t[0] + len;
+          if (next - t[i] > gl) gl = next - t[i], g = i;
+        }
+        t.insert(t.begin() + g + 1, t[g] + gl / 2);
+      }
+      if (static_cast<int>(t.size()) > c) {
+        std::vector<double> sub(c);
+        for (int i = 0; i < c; ++i) sub[i] = t[static_cast<size_t>(i) * t.size() / c];
+        t = std::move(sub);
+      }
+      std::vector<cv::Point2f> target(c);
+      for (int i = 0; i < c; ++i) PointAt(points, chain, t[i], &target[i].x, &target[i].y);
+      int best_r = 0;
+      double best_cost = std::numeric_limits<double>::max();
+      for (int r = 0; r < c; ++r) {
+        double cost = 0;
+        for (int q = 0; q < c; ++q) {
+          const cv::Point2f& g = target[((r + d * q) % c + c) % c];
+          const double dx = (*nodes)(block[q], 0) - g.x, dy = (*nodes)(block[q], 1) - g.y;
+          cost += dx * dx + dy * dy;
+        }
+        if (cost < best_cost) best_cost = cost, best_r = r;
+      }
+      for (int q = 0; q < c; ++q) {
+        const cv::Point2f& g = target[((best_r + d * q) % c + c) % c];
+        if ((*nodes)(block[q], 0) != g.x || (*nodes)(block[q], 1) != g.y) ++result.moved;
+        (*nodes)(block[q], 0) = g.x, (*nodes)(block[q], 1) = g.y;
+      }
+      continue;
+    }
     // Kept nodes, as (block position, arc), in block order.
     std::vector<std::pair<int, double>> keep;
     for (int k : kept[p]) keep.emplace_back(cand[p].seq[k], cand[p].arc[k]);

@@ -28,12 +28,28 @@ struct NodeOrderParams {
   // size) apart along the part: room for the nodes between them (piled-up nodes are spread out).
   double min_gap_fraction = 0.3;
   int max_parts = 6;             // parts beyond the largest max_parts get no nodes
+  // Thin parts: a part other than the largest whose mean width (2 x area / length) is below
+  // thin_width_fraction of the largest part's, e.g. the strip of side face a tilted sponge shows
+  // below its top face. Its length-proportional share of nodes would take many rim nodes off their
+  // material points; it gets only the nodes its outline needs instead: one per vertex of its chain
+  // simplified to within thin_tolerance_px (Douglas-Peucker), at least min_block, at most its share;
+  // they are placed on those vertices. Its block is where the nodes lie nearest to it. 0 = off
+  // (every part by share).
+  double thin_width_fraction = 0.4;
+  double thin_tolerance_px = 1.0;
 };
+
+// True when part p (p >= 1) of the chains (rows part_starts[p] .. part_starts[p+1]-1 of `points`,
+// part 0 the largest) is a thin part: mean width 2 x area / length below
+// params.thin_width_fraction x part 0's (false when that is 0).
+bool IsThinPart(const PointMatrix& points, const std::vector<int>& part_starts, int p, const NodeOrderParams& params);
 
 struct NodeOrderResult {
   int moved = 0;          // nodes re-placed
   int relabelled = 0;     // nodes moved to another part than their nearest
   int parts = 0;          // parts that got nodes
+  int thin_parts = 0;     // of which thin parts (nodes on their outline's vertices)
+  std::vector<int> thin_nodes;  // ids of the nodes placed on thin parts
   int direction = 1;      // +1: node ids go along the chains' direction, -1 against it
 };
 

@@ -134,6 +134,71 @@ TEST(NodeOrderTest, ANewPartGetsNodesSpreadRoundIt) {
   EXPECT_LT(DirectedHausdorff(b, groups[1]), 3.0);
 }
 
+// Closed axis-aligned rectangle outline, clockwise in image coordinates, sampled every `step` px.
+Polygon Rectangle(double x0, double y0, double w, double h, double step = 0.5) {
+  Polygon p;
+  for (double x = x0; x < x0 + w; x += step) p.emplace_back(x, y0);
+  for (double y = y0; y < y0 + h; y += step) p.emplace_back(x0 + w, y);
+  for (double x = x0 + w; x > x0; x -= step) p.emplace_back(x, y0 + h);
+  for (double y = y0 + h; y > y0; y -= step) p.emplace_back(x0, y);
+  return p;
+}
+
+TEST(NodeOrderTest, TellsThinPartsByTheirMeanWidth) {
+  PointMatrix pts;
+  std::vector<int> starts;
+  Chains({Rectangle(10, 10, 100, 60), Rectangle(10, 80, 100, 6), Rectangle(130, 10, 40, 40)}, &pts, &starts);
+  const NodeOrderParams params;
+  // Mean width 2A/L: 2*6000/320 = 37.5 px, 2*600/212 = 5.7 px (< 0.4 x 37.5), 2*1600/160 = 20 px.
+  EXPECT_FALSE(IsThinPart(pts, starts, 0, params));  // the largest part never is
+  EXPECT_TRUE(IsThinPart(pts, starts, 1, params));
+  EXPECT_FALSE(IsThinPart(pts, starts, 2, params));
+  NodeOrderParams off;
+  off.thin_width_fraction = 0;
+  EXPECT_FALSE(IsThinPart(pts, starts, 1, off));
+}
+
+TEST(NodeOrderTest, AThinStripGetsTheNodesNearestItOnItsCornersAndGivesThemBack) {
+  // A sponge's top face (100 x 60 px) with 64 nodes in order on it; a strip of side face (100 x 6 px)
+  // appears 7 px below it (the tilted tower). The strip gets 4 nodes (its outline's vertices), taken
+  // from the body's bottom edge next to it; every other node stays exactly where it was.
+  const Polygon body = Rectangle(10, 10, 100, 60), strip = Rectangle(10, 77, 100, 6);
+  PointMatrix pts;
+  std::vector<int> starts;
+  Chains({body, strip}, &pts, &starts);
+  const PointMatrix rest = NodesOn(body, 64, 0.01);
+  PointMatrix w = rest;
+  const NodeOrderResult r = EnforceNodeOrder(pts, starts, &w);
+  EXPECT_EQ(r.parts, 2);
+  EXPECT_EQ(r.thin_parts, 1);
+  const std::vector<Polygon> parts = {body, strip};
+  EXPECT_EQ(CountOrderSwaps(Points(w), parts), 0);
+  std::vector<int> on_strip;
+  for (int i = 0; i < 64; ++i) {
+    if (NearestPart({w(i, 0), w(i, 1)}, parts) == 1) {
+      on_strip.push_back(i);
+      EXPECT_GT(rest(i, 1), 69.0) << "node " << i << " came from the bottom edge";  // y = 70 there
+    } else {
+      EXPECT_EQ(w(i, 0), rest(i, 0)) << i;
+      EXPECT_EQ(w(i, 1), rest(i, 1)) << i;
+    }
+  }
+  ASSERT_EQ(on_strip.size(), 4u);
+  for (size_t k = 1; k < on_strip.size(); ++k) EXPECT_EQ(on_strip[k], on_strip[k - 1] + 1);  // one block
+  // On the strip's corners: its outline is matched to a fraction of a pixel.
+  const std::vector<Polygon> groups = GroupByNearestPart(Points(w), parts);
+  EXPECT_LT(Hausdorff(groups[1], strip), 0.6);
+  // The body's polygon follows it as well as before (the nodes 5 px apart cut its corners by up to
+  // 1.8 px at rest; the 4 nodes taken leave a chord along the straight bottom edge).
+  EXPECT_LT(Hausdorff(groups[0], body), Hausdorff(Points(rest), body) + 0.05);
+
+  // The strip vanishes: its nodes go back between their neighbours, near where they were.
+  Chains({body}, &pts, &starts);
+  const NodeOrderResult back = EnforceNodeOrder(pts, starts, &w);
+  EXPECT_EQ(back.parts, 1);
+  for (int i = 0; i < 64; ++i) EXPECT_LT(std::hypot(w(i, 0) - rest(i, 0), w(i, 1) - rest(i, 1)), 0.6) << i;
+}
+
 TEST(NodeOrderTest, IsDeterministic) {
   const Polygon a = Circle(30, 50, 20, 300), b = Circle(90, 50, 20, 300);
   PointMatrix pts;
