@@ -254,6 +254,7 @@ ColorSegmenter::ColorSegmenter(const HsvColor& color, const ColorSegmentationPar
   // Bit 1: the tolerance box; bit 2: the shaded-face box (same hue, saturation floor, darker V).
   const double shade_s = color_.s - params_.shade_saturation_tolerance;
   const bool shade = use_hue && params_.shade_min_value > 0 && shade_s >= 0.4;
+  shade_ = shade;
   for (int b = 0; b < 256; ++b) {
     const double h = b / 256.0, x = b / 255.0;
     const bool hue_ok = !use_hue || HueDistance(h, color_.h) <= params_.tolerance.h;
@@ -300,6 +301,19 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
   if (params_.close_ksize > 1) {
     cv::morphologyEx(median_input, closed, cv::MORPH_CLOSE,
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, {params_.close_ksize, params_.close_ksize}));
+    if (shade_) {
+      // Only pixels of the object's hue and saturation floor (rendered grid lines darken the object's
+      // colour and keep its hue and saturation) or black ones (darker than the shaded-face floor: ink)
+      // join; the neutral table between the top face and a separate strip of dark side face does not.
+      const int black = static_cast<int>(std::lround(params_.shade_min_value * 255));
+      for (int y = win.y; y < win.y + win.height; ++y) {
+        const cv::Vec3b* p = out->hsv.ptr<cv::Vec3b>(y);
+        const uchar* r = out->raw.ptr<uchar>(y);
+        uchar* c = closed.ptr<uchar>(y - win.y);
+        for (int x = win.x; x < win.x + win.width; ++x)
+          if (c[x - win.x] && !r[x] && p[x][2] >= black && !(lut_h_[p[x][0]] & lut_s_[p[x][1]] & 2)) c[x - win.x] = 0;
+      }
+    }
     median_input = closed;
   }
   if (params_.median_ksize > 1) {

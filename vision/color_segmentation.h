@@ -61,10 +61,13 @@ struct ColorSegmentationParams {
   // V from shade_min_value up to the tolerance box. Neutral backgrounds and fingers (S ~ 0) and mixed
   // rim pixels less than ~40% object fail the saturation floor. Applies only when that floor is at
   // least 0.4 (saturated objects); shade_min_value = 0 turns it off.
-  double shade_min_value = 0.2;            // [0, 1)
+  double shade_min_value = 0.1;            // [0, 1)
   double shade_saturation_tolerance = 0.1; // [0, 1]
   int median_ksize = 5;          // median filter aperture, odd, >= 1 (1 = off)
-  int close_ksize = 0;           // morphological closing before the median (bridges grid lines), 0 = off
+  int close_ksize = 0;           // morphological closing before the median (bridges grid lines), 0 = off;
+                                 // with shaded faces on, it adds only pixels of O_c's hue and saturation
+                                 // floor (any V: the dark lines), never neutral background between the
+                                 // object and a separate dark sliver of it
   bool merge_regions = true;     // keep the largest region, holes filled (Section II-B: "merge the
                                  // areas of the object prior to the Sobel edge detector")
   ContourPoints contour_points = ContourPoints::kBoundary;
@@ -139,6 +142,7 @@ class ColorSegmenter {
  private:
   HsvColor color_;
   ColorSegmentationParams params_;
+  bool shade_ = false;  // the shaded-face box is in use (bit 2 of the tables)
   uchar lut_h_[256], lut_s_[256], lut_v_[256];
 };
 

@@ -87,6 +87,28 @@ TEST(ColorSegmentationTest, UsesOnlyTheRegionOfInterest) {
   EXPECT_LT(HueDistance(m.color.h, truth.h), 0.02);
 }
 
+TEST(ColorSegmentationTest, GridClosingBridgesBlackLinesButNotTheTableBesideADarkSliver) {
+  // A green top face (V 0.62) crossed by a black line, and 3 px of grey table (S 0, V 0.17) away a
+  // 4-px strip of its dark side face (same hue and saturation, V 0.16): the closing that bridges grid
+  // lines must close the black line but not join the strip to the face across the table.
+  cv::Mat frame(100, 120, CV_8UC3, cv::Scalar(43, 43, 43));
+  cv::Mat face(frame.size(), CV_8UC1, cv::Scalar(0));
+  cv::rectangle(face, cv::Rect(20, 20, 61, 41), 255, cv::FILLED);
+  frame.setTo(cv::Scalar(40, 158, 37), face);
+  const HsvColor color = MeanHsvOfPixels(frame, face);
+  cv::rectangle(frame, cv::Rect(50, 20, 2, 41), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::rectangle(frame, cv::Rect(84, 20, 4, 41), cv::Scalar(10, 40, 9), cv::FILLED);
+  ColorSegmentationParams p;
+  p.close_ksize = 7;
+  ColorSegmenter seg(color, p);
+  FrameSegmentation out;
+  seg.Segment(frame, &out);
+  EXPECT_EQ(out.mask.at<uchar>(40, 50), 255);  // the black line is bridged
+  EXPECT_EQ(out.mask.at<uchar>(40, 51), 255);
+  for (int x = 81; x <= 83; ++x) EXPECT_EQ(out.mask.at<uchar>(40, x), 0) << x;  // the table stays table
+  EXPECT_EQ(out.mask.at<uchar>(40, 85), 255);  // the strip is object (shaded face)
+}
+
 TEST(ColorSegmentationTest, MergesGridLinesIntoTheObjectAndReturnsThemAsGridPoints) {
   EllipseScene s;
   s.grid = true;
