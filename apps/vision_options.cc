@@ -106,7 +106,7 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--ng-epochs", f->ng_epochs, "Batch neural-gas epochs per tracked frame (default 5)");
   cmd->add_option("--shade-min-value", f->shade_min_value,
                   "Shaded faces: pixels of O_c's hue and saturation (within 0.1) count as object down to this V "
-                  "(default 0.2; 0 = off: the tolerance box only)");
+                  "(default 0.1; 0 = off: the tolerance box only)");
   cmd->add_option("--close", f->close,
                   "Gridded objects: aperture of the morphological closing that bridges the grid lines before the "
                   "median (default 7; 0 = off)");
