@@ -128,6 +128,47 @@ TEST(SimulatorTest, PedestalIsNeitherObjectNorHand) {
   }
 }
 
+// The exact contour's centroid, px.
+cv::Point2d Centroid(const std::vector<dataset::Point2>& contour) {
+  cv::Point2d c(0, 0);
+  for (const dataset::Point2& p : contour) c += cv::Point2d(p.x, p.y);
+  return c / static_cast<double>(std::max<size_t>(1, contour.size()));
+}
+
+TEST(SimulatorTest, StandingSpongesStayPutOverRepeatedSqueezes) {
+  // Loose on the palm, the standing sponges walked away from F3 by ~5 px (320x240) per squeeze cycle
+  // until the fingertips closed above them; glued to their plate they come back to the same rest
+  // place. Compared: the open hand before the first squeeze and after the second (frames replayed
+  // without rendering in between).
+  for (const char* name : {"green_sponge", "orange_sponge", "yellow_sponge"}) {
+    SCOPED_TRACE(name);
+    Scene scene = ShortScene(name, 1);
+    const CycleSpec& c = scene.script.cycles.at(0);
+    const double period_s = c.close_s + c.hold_s + c.open_s + c.rest_s;
+    // Mid-rest after the second cycle.
+    double rest_s = 0;
+    for (int k = 0; k < 2; ++k) {
+      const CycleSpec& ck = scene.script.cycles[k % scene.script.cycles.size()];
+      rest_s += ck.close_s + ck.hold_s + ck.open_s + ck.rest_s;
+    }
+    rest_s -= c.rest_s / 2;
+    const int last = static_cast<int>(rest_s * scene.render.fps);
+    ASSERT_GT(last, 1.5 * period_s * scene.render.fps);
+    scene.render.frames = last + 1;
+    Simulator sim(scene, 1);
+    FrameRecord rec;
+    ASSERT_TRUE(sim.Next(&rec));
+    const cv::Point2d before = Centroid(rec.contour);
+    for (int f = 1; f < last; ++f) ASSERT_TRUE(sim.Replay(&rec));
+    ASSERT_TRUE(sim.Next(&rec));
+    ASSERT_EQ(rec.frame, last);
+    EXPECT_LT(rec.state.contact_force_N[0] + rec.state.contact_force_N[1], 0.5) << "frame " << last << " is not at rest";
+    const cv::Point2d after = Centroid(rec.contour);
+    // 160x120: the walk had moved it ~3 px by then; the rest shape after different peaks varies by < 1 px.
+    EXPECT_LT(cv::norm(after - before), 1.5) << "rest centroid " << before << " -> " << after;
+  }
+}
+
 TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
   const Scene scene = ShortScene("orange_sponge", 20);
   const GenerateOptions o = Options(TempDir("truth"), 1);
