@@ -71,6 +71,43 @@ void ChanVeseSegmenter::Reinitialise() {
   band_box_ = b.area() > 0 ? (cv::Rect(b.x - 1, b.y - 1, b.width + 2, b.height + 2) & full) : cv::Rect();
 }
 
+void ChanVeseSegmenter::SeedFarRegions() {
+  // The steps only touch the band round the front, so a region that appears away from it (e.g. a
+  // strip of side face a few pixels beside the object) would never be found, though the level set
+  // evolved on the whole image would find it: pixels farther than the band from the front whose data
+  // term favours the other side (lambda1 (u - c1)^2 vs lambda2 (u - c2)^2, c1 and c2 the current
+  // means) change side first, and the distances are computed afresh over the whole image.
+  if (phi_.empty() || phi_.size() != u0_.size()) return;
+  double s_in = 0, s_out = 0;
+  long n_in = 0;
+  const int w = u0_.cols, h = u0_.rows;
+  for (int y = 0; y < h; ++y) {
+    const float* p = phi_.ptr<float>(y);
+    const float* u = u0_.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      if (p[x] > 0) s_in += u[x], ++n_in;
+      else s_out += u[x];
+    }
+  }
+  const long n_out = static_cast<long>(w) * h - n_in;
+  if (n_in == 0 || n_out == 0) return;
+  const float c1 = static_cast<float>(s_in / n_in), c2 = static_cast<float>(s_out / n_out);
+  const float l1 = static_cast<float>(params_.lambda1), l2 = static_cast<float>(params_.lambda2);
+  const float band = static_cast<float>(params_.band_px);
+  long flipped = 0;
+  for (int y = 0; y < h; ++y) {
+    float* p = phi_.ptr<float>(y);
+    const float* u = u0_.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      if (std::abs(p[x]) < band) continue;
+      const float in = l1 * (u[x] - c1) * (u[x] - c1), out = l2 * (u[x] - c2) * (u[x] - c2);
+      if (p[x] < 0 && in < out) p[x] = band + 1, ++flipped;
+      else if (p[x] > 0 && out < in) p[x] = -(band + 1), ++flipped;
+    }
+  }
+  if (flipped > 0) band_box_ = cv::Rect();  // distances over the whole image
+}
+
 int ChanVeseSegmenter::Segment(const cv::Mat& image) {
   if (image.empty() || image.channels() != 1) {
     throw InputError("Chan-Vese: expected a non-empty single-channel image");
@@ -93,6 +130,8 @@ int ChanVeseSegmenter::Segment(const cv::Mat& image) {
     if (u0_.cols > 2 * b && u0_.rows > 2 * b) phi_(cv::Rect(b, b, u0_.cols - 2 * b, u0_.rows - 2 * b)) = 1;
     max_iter = params_.max_iterations_first;
     band_box_ = cv::Rect();
+  } else {
+    SeedFarRegions();
   }
   Reinitialise();
 

@@ -63,6 +63,7 @@ class ChanVeseSegmenter {
 
  private:
   void Reinitialise();
+  void SeedFarRegions();
   void RefineToZeroLevel(Polygon* poly) const;
   ChanVeseParams params_;
   cv::Mat u0_, phi_, next_, force_;
