@@ -191,18 +191,18 @@ TEST(RegressCliTest, SameNumbersTwiceAndAWorsenedTrackerFails) {
   EXPECT_EQ(json::parse(ReadFile(again_json))["results"], b["results"]) << "not deterministic";
   EXPECT_THAT(again.output, Not(HasSubstr("dataset cached")));
 
-  // A colour tolerance too narrow for the rendered shading (h, s, v half-widths 0.02, 0.1, 0.1 instead of
-  // 0.06, 0.4, 0.3): the segmentation misses part of the object, so E and the contour error grow far
-  // beyond their tolerances. (One batch-NG epoch instead of five, the issue's example, is not a robust
-  // worsening of this tracker: docs/regress.md.)
-  suite["tracker"] = {{"tolerance", "0.02,0.1,0.1"}};
+  // A contour of 8 nodes at most (an octagon for the ball): the contour errors grow far beyond their
+  // tolerances (E, from the segmentation, stays). (A colour tolerance too narrow for the shading, 0.02, 0.1, 0.1, worsened the ball
+  // lying under the fingers; on its pedestal, unshaded by them, the numbers stay identical. One batch-NG
+  // epoch instead of five, the issue's example, is not a robust worsening either: docs/regress.md.)
+  suite["tracker"] = {{"max_nodes", 8}};
   const fs::path worse = Write(root / "worse.json", suite.dump(2));
   const fs::path junit = root / "junit.xml";
   const CliRun r = RunSoftbench("regress " + worse.string() + " --baseline " + baseline.string() + " --junit " +
                                     junit.string() + " --quiet" + cache, root / "c.log");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("dataset cached"));
-  EXPECT_THAT(r.output, HasSubstr("WORSE round_ball/seed1/240f/160x120 ng.E: "));
+  EXPECT_THAT(r.output, HasSubstr("WORSE round_ball/seed1/240f/160x120 ng.hausdorff_max_px: "));
   EXPECT_THAT(r.output, HasSubstr("WORSE round_ball/seed1/240f/160x120 ng.hausdorff_mean_px: "));
   EXPECT_THAT(r.output, HasSubstr("ng.E                     "));  // the table row
   EXPECT_THAT(r.output, HasSubstr("error: "));
@@ -211,9 +211,9 @@ TEST(RegressCliTest, SameNumbersTwiceAndAWorsenedTrackerFails) {
   EXPECT_THAT(xml, StartsWith("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"softbench regress "
                               "worse_test\" tests=\"6\" failures=\""));
   EXPECT_THAT(xml, HasSubstr("<testcase classname=\"worse_test.round_ball/seed1/240f/160x120\" "
-                             "name=\"ng.E\" time=\"0\">\n      <failure message=\"WORSE: baseline"));
+                             "name=\"ng.hausdorff_max_px\" time=\"0\">\n      <failure message=\"WORSE: baseline"));
   EXPECT_THAT(xml, HasSubstr("name=\"ng.hausdorff_mean_px\" time=\"0\">\n      <failure "));
-  EXPECT_THAT(xml, HasSubstr("type=\"regression\">round_ball/seed1/240f/160x120 ng.E got worse: baseline "));
+  EXPECT_THAT(xml, HasSubstr("type=\"regression\">round_ball/seed1/240f/160x120 ng.hausdorff_max_px got worse: baseline "));
   EXPECT_THAT(xml, HasSubstr("</testsuite>\n</testsuites>\n"));
   fs::remove_all(root);
 }
