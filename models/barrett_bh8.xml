@@ -89,6 +89,12 @@
   <!-- One spread motor turns F1 and F2 symmetrically. -->
   <equality>
     <joint name="spread_coupling" joint1="f2_spread" joint2="f1_spread" polycoef="0 1 0 0 0"/>
+    <!-- The proximal worm gears: not back-drivable, so a proximal link that broke away stays where it
+         stopped while its distal link closes. BarrettHand switches each on at breakaway (at the
+         link's angle) and off when the clutch re-engages. -->
+    <joint name="f1_worm_gear" joint1="f1_proximal" polycoef="0 0 0 0 0" active="false"/>
+    <joint name="f2_worm_gear" joint1="f2_proximal" polycoef="0 0 0 0 0" active="false"/>
+    <joint name="f3_worm_gear" joint1="f3_proximal" polycoef="0 0 0 0 0" active="false"/>
   </equality>
 
   <!-- Position servos on the joints; BarrettHand maps motor angles to their targets. The force

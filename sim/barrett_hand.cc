@@ -48,6 +48,7 @@ BarrettHand::BarrettHand(const mjModel* m, const HandParameters& params) : param
     distal_geom_[i] = Id(m, mjOBJ_GEOM, f + "_distal");
     proximal_geom_[i] = Id(m, mjOBJ_GEOM, f + "_proximal");
     distal_body_[i] = Id(m, mjOBJ_BODY, f + "_distal");
+    worm_gear_[i] = Id(m, mjOBJ_EQUALITY, f + "_worm_gear");
   }
   spread_qpos_ = m->jnt_qposadr[Id(m, mjOBJ_JOINT, "f1_spread")];
   spread2_qpos_ = m->jnt_qposadr[Id(m, mjOBJ_JOINT, "f2_spread")];
@@ -68,7 +69,7 @@ void BarrettHand::SetTargets(const std::array<double, 3>& finger_motor_rad, doub
   spread_target_ = std::max(0.0, spread_motor_rad);
 }
 
-void BarrettHand::ApplyControl(const mjModel* m, mjData* d) {
+void BarrettHand::ApplyControl(mjModel* m, mjData* d) {
   const double dt = m->opt.timestep;
   const double distal_relative_ratio = params_.DistalRelativeRatio();
   for (int i = 0; i < 3; ++i) {
@@ -90,11 +91,18 @@ void BarrettHand::ApplyControl(const mjModel* m, mjData* d) {
       s.breakaway_motor_rad = d->qpos[proximal_qpos_[i]] * params_.proximal_ratio;
       s.breakaway_proximal_rad = d->qpos[proximal_qpos_[i]];
       s.breakaway_distal_rad = d->qpos[distal_qpos_[i]];
+      // The worm gear holds the link where it stalled, whatever the distal link's reaction: a
+      // position servo alone let the object push it back by 0.02-0.03 rad on the sponges.
+      m->eq_data[worm_gear_[i] * mjNEQDATA] = s.breakaway_proximal_rad;
+      m->eq_active[worm_gear_[i]] = 1;
     }
     // Opening back past the breakaway point re-engages the clutch (the real hand re-arms it when
     // the finger opens against its stop; here it happens on the way back, which is equivalent for
     // repeated squeezes).
-    if (s.broken_away && s.commanded_motor_rad <= s.breakaway_motor_rad) s.broken_away = false;
+    if (s.broken_away && s.commanded_motor_rad <= s.breakaway_motor_rad) {
+      s.broken_away = false;
+      m->eq_active[worm_gear_[i]] = 0;
+    }
 
     double proximal_target, distal_target;
     if (s.broken_away) {

@@ -32,7 +32,7 @@ struct FingerDriveState {
   double target_motor_rad = 0;     // where the script wants the motor
   bool broken_away = false;        // TorqueSwitch released: proximal held, distal driven alone
   double breakaway_motor_rad = 0;  // setpoint at the moment of breakaway
-  double breakaway_proximal_rad = 0;  // proximal angle held after breakaway
+  double breakaway_proximal_rad = 0;  // proximal angle held after breakaway (by the worm gear)
   double breakaway_distal_rad = 0;    // distal angle at breakaway
 };
 
@@ -48,9 +48,10 @@ class BarrettHand {
   // Motor targets in motor radians (finger i = 0..2 is F1..F3); reached at the motor slew rate.
   void SetTargets(const std::array<double, 3>& finger_motor_rad, double spread_motor_rad);
 
-  // Advances the drive train by one physics step and writes the actuator targets into data->ctrl.
+  // Advances the drive train by one physics step and writes the actuator targets into data->ctrl;
+  // switches the worm-gear locks (equality constraints of `model`) at breakaway and re-engagement.
   // Call before mj_step.
-  void ApplyControl(const mjModel* model, mjData* data);
+  void ApplyControl(mjModel* model, mjData* data);
 
   // Motor-shaft angle of each finger as its encoder sees it, from the actual joint angles.
   std::array<double, 3> FingerMotorAngles(const mjData* data) const;
@@ -76,6 +77,7 @@ class BarrettHand {
   std::array<int, 3> proximal_qpos_{}, proximal_dof_{}, distal_qpos_{};
   std::array<int, 3> proximal_actuator_{}, distal_actuator_{};
   std::array<int, 3> distal_geom_{}, proximal_geom_{}, distal_joint_{}, distal_body_{};
+  std::array<int, 3> worm_gear_{};  // equality ids of the proximal locks
   int spread_qpos_ = 0;
   int spread2_qpos_ = 0;
   int spread_actuator_ = 0;

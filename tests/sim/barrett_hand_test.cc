@@ -23,7 +23,7 @@ ModelPtr HandWorld(bool block_f3) {
 }
 
 // Closes every finger to `proximal_rad` worth of motor travel and runs for `seconds`.
-void Close(const mjModel* m, mjData* d, BarrettHand& hand, double proximal_rad, double seconds) {
+void Close(mjModel* m, mjData* d, BarrettHand& hand, double proximal_rad, double seconds) {
   const double motor = proximal_rad * hand.params().proximal_ratio;
   while (d->time < seconds) {
     hand.SetTargets({motor, motor, motor}, 0);
@@ -37,7 +37,9 @@ TEST(BarrettHandTest, ModelCompilesWithoutWarnings) {
   // CompileMjcf throws on any compiler warning.
   ModelPtr m = HandWorld(false);
   EXPECT_EQ(m->nu, 7);
-  EXPECT_EQ(m->neq, 1);  // the spread coupling
+  EXPECT_EQ(m->neq, 4);  // the spread coupling and the three worm-gear locks
+  EXPECT_TRUE(m->eq_active[0]);
+  for (int i = 1; i < 4; ++i) EXPECT_FALSE(m->eq_active[i]) << "a worm-gear lock is on before any breakaway";
 }
 
 TEST(BarrettHandTest, FreeFingerDistalFollowsProximalOverThree) {
@@ -76,11 +78,16 @@ TEST(BarrettHandTest, BlockedProximalBreaksAwayAndOnlyTheDistalKeepsClosing) {
   const double proximal_at_break = hand.ProximalAngle(d.get(), 2);
   const double distal_at_break = hand.DistalAngle(d.get(), 2);
   Close(m.get(), d.get(), hand, 0.6, 2.5);
-  EXPECT_NEAR(hand.ProximalAngle(d.get(), 2), proximal_at_break, 0.01);
+  // The worm gear holds the proximal link where it stopped while the distal link closes round the post.
+  EXPECT_NEAR(hand.ProximalAngle(d.get(), 2), proximal_at_break, 0.002);
   EXPECT_GT(hand.DistalAngle(d.get(), 2), distal_at_break + 0.1);
   // The unblocked fingers stay coupled.
   EXPECT_FALSE(hand.drive(0).broken_away);
   EXPECT_NEAR(hand.DistalAngle(d.get(), 0), hand.ProximalAngle(d.get(), 0) / 3, 0.01);
+  // Opening re-engages the clutch and frees the proximal link again.
+  Close(m.get(), d.get(), hand, 0.0, 4.0);
+  EXPECT_FALSE(hand.drive(2).broken_away);
+  EXPECT_LT(hand.ProximalAngle(d.get(), 2), 0.05);
 }
 
 TEST(BarrettHandTest, SpreadMovesF1AndF2Symmetrically) {
