@@ -229,16 +229,26 @@ void RunEval(const EvalFlags& flags) {
   std::printf("  segmentation error E (eq. 1)      proposed %.5f   classical HSV %.5f\n", ev.e_proposed,
               ev.e_classical);
   std::printf("  %-32s %12s %12s\n", "tracking", "NG", "Chan-Vese");
+  // "-" where nothing was measured (Chan-Vese not run, or every frame lost), never "nan".
+  auto cell = [](double v, int decimals) {
+    char text[32] = "-";
+    if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    return std::string(text);
+  };
   auto cvnum = [&](double v) { return chan_vese ? v : NAN; };
-  std::printf("  %-32s %12.3f %12.3f\n", "mean Hausdorff (px)", ng_stats.Mean(), cvnum(cv_stats.Mean()));
-  std::printf("  %-32s %12.3f %12.3f\n", "max Hausdorff (px)", ng_stats.hausdorff_max, cvnum(cv_stats.hausdorff_max));
-  std::printf("  %-32s %12.4f %12.4f\n", "mean Hausdorff / diameter", ng_stats.MeanNorm(), cvnum(cv_stats.MeanNorm()));
+  auto row = [&](const char* name, double ng, double cv, int decimals) {
+    std::printf("  %-32s %12s %12s\n", name, cell(ng, decimals).c_str(), cell(cvnum(cv), decimals).c_str());
+  };
+  const bool ng_measured = ng_stats.measured > 0, cv_measured = cv_stats.measured > 0;
+  row("mean Hausdorff (px)", ng_stats.Mean(), cv_stats.Mean(), 3);
+  row("max Hausdorff (px)", ng_measured ? ng_stats.hausdorff_max : NAN, cv_measured ? cv_stats.hausdorff_max : NAN, 3);
+  row("mean Hausdorff / diameter", ng_stats.MeanNorm(), cv_stats.MeanNorm(), 4);
   if (!given_track) {
     const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
     const vision::TrackerTimes& ct = ev.chan_vese_times;
     const double cv_fit = chan_vese ? Ms(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
-    std::printf("  %-32s %12.4f %12.4f   (Chan-Vese / NG %.1fx)\n", "fit time per motion frame (ms)",
-                Ms(nt.fit_s, moved), cv_fit, ratio);
+    std::printf("  %-32s %12s %12s   (Chan-Vese / NG %.1fx)\n", "fit time per motion frame (ms)",
+                cell(Ms(nt.fit_s, moved), 4).c_str(), cell(cv_fit, 4).c_str(), ratio);
     std::printf("  %-32s %12.4f\n", "NG pipeline per frame (ms)", TimesJson(nt)["per_frame_ms"].get<double>());
   }
   std::printf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);

@@ -294,7 +294,7 @@ Suite LoadSuite(const fs::path& path) {
   if (f.Has("tracker")) {
     const Fields t(f.At("tracker"), file, "tracker");
     t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-                 "arc_weight", "ng_epochs", "seed"});
+                 "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "seed"});
     VisionFlags& v = s.tracker;
     if (t.Has("roi")) v.roi = t.String("roi");
     if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
@@ -309,6 +309,12 @@ Suite LoadSuite(const fs::path& path) {
     if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", 1, 99));
     if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", 0, 1e3);
     if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", 1, 100000));
+    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", 0, 1);
+    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", 0, 99));
+    if (t.Has("node_order")) {
+      v.node_order = t.String("node_order");
+      if (v.node_order != "on" && v.node_order != "off") t.Fail("node_order", t.At("node_order"), "on or off");
+    }
     if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
     try {
       MakeParams(v, std::nullopt);

@@ -1,6 +1,7 @@
 #include "vision/dataset_evaluation.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include <opencv2/imgcodecs.hpp>
@@ -140,10 +141,19 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   r.nodes = track.node_count;
   r.contour_nodes = static_cast<int>(roles.contour.size());
   r.overlay_contour_prefix = known_k > 0 ? known_k : 0;
+  if (roles.contour.empty()) {
+    // Said, so that a track far off the object is not mistaken for an unscored method.
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  "no node of the track lies within %.1f px of the exact contour on frame 0: Hausdorff and "
+                  "per-marker error not measured (--contour-nodes K names the contour nodes)",
+                  kContourNodePx);
+    r.warnings.push_back(why);
+  }
   std::optional<MarkerErrorMeter> marker_meter, grid_meter;
   if (!markers.empty() && !roles.contour.empty() && !markers[0].empty()) {
     marker_meter.emplace(f0.nodes, roles.contour, markers[0], kMarkerPairPx);
-  } else if (!markers.empty()) {
+  } else if (!markers.empty() && markers[0].empty()) {
     r.warnings.push_back("no marker on frame 0: per-marker error not measured");
   }
   if (!grid.empty() && !roles.interior.empty() && !grid[0].empty()) grid_meter.emplace(f0.nodes, roles.interior, grid[0]);
