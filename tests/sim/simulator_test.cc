@@ -138,34 +138,34 @@ cv::Point2d Centroid(const std::vector<dataset::Point2>& contour) {
 TEST(SimulatorTest, StandingSpongesStayPutOverRepeatedSqueezes) {
   // Loose on the palm, the standing sponges walked away from F3 by ~5 px (320x240) per squeeze cycle
   // until the fingertips closed above them; glued to their plate they come back to the same rest
-  // place. Compared: the open hand before the first squeeze and after the second (frames replayed
-  // without rendering in between).
+  // place. Compared: the open hand after the first cycle and after the fourth, which repeats the
+  // first's peak (the rest shape after a deeper peak differs by a pixel or two, so rest after
+  // different cycles is not compared); the frames in between are replayed without rendering.
   for (const char* name : {"green_sponge", "orange_sponge", "yellow_sponge"}) {
     SCOPED_TRACE(name);
     Scene scene = ShortScene(name, 1);
-    const CycleSpec& c = scene.script.cycles.at(0);
-    const double period_s = c.close_s + c.hold_s + c.open_s + c.rest_s;
-    // Mid-rest after the second cycle.
-    double rest_s = 0;
-    for (int k = 0; k < 2; ++k) {
-      const CycleSpec& ck = scene.script.cycles[k % scene.script.cycles.size()];
-      rest_s += ck.close_s + ck.hold_s + ck.open_s + ck.rest_s;
-    }
-    rest_s -= c.rest_s / 2;
-    const int last = static_cast<int>(rest_s * scene.render.fps);
-    ASSERT_GT(last, 1.5 * period_s * scene.render.fps);
-    scene.render.frames = last + 1;
+    const std::vector<CycleSpec>& cycles = scene.script.cycles;
+    ASSERT_EQ(cycles.size(), 3u);
+    auto period = [](const CycleSpec& c) { return c.close_s + c.hold_s + c.open_s + c.rest_s; };
+    const double first_rest_s = period(cycles[0]) - cycles[0].rest_s / 2;
+    const double fourth_rest_s = first_rest_s + period(cycles[1]) + period(cycles[2]) + period(cycles[0]);
+    const int first = static_cast<int>(first_rest_s * scene.render.fps);
+    const int fourth = static_cast<int>(fourth_rest_s * scene.render.fps);
+    scene.render.frames = fourth + 1;
     Simulator sim(scene, 1);
     FrameRecord rec;
-    ASSERT_TRUE(sim.Next(&rec));
-    const cv::Point2d before = Centroid(rec.contour);
-    for (int f = 1; f < last; ++f) ASSERT_TRUE(sim.Replay(&rec));
-    ASSERT_TRUE(sim.Next(&rec));
-    ASSERT_EQ(rec.frame, last);
-    EXPECT_LT(rec.state.contact_force_N[0] + rec.state.contact_force_N[1], 0.5) << "frame " << last << " is not at rest";
-    const cv::Point2d after = Centroid(rec.contour);
-    // 160x120: the walk had moved it ~3 px by then; the rest shape after different peaks varies by < 1 px.
-    EXPECT_LT(cv::norm(after - before), 1.5) << "rest centroid " << before << " -> " << after;
+    auto rest_centroid = [&](int frame) {
+      while (rec.frame + 1 < frame) EXPECT_TRUE(sim.Replay(&rec));
+      EXPECT_TRUE(sim.Next(&rec));
+      EXPECT_EQ(rec.frame, frame);
+      EXPECT_LT(rec.state.contact_force_N[0] + rec.state.contact_force_N[1], 0.5) << "frame " << frame << " is not at rest";
+      return Centroid(rec.contour);
+    };
+    rec.frame = -1;
+    const cv::Point2d after_first = rest_centroid(first);
+    const cv::Point2d after_fourth = rest_centroid(fourth);
+    // 160x120: the walk had moved the loose towers 2.8-5.6 px between these frames.
+    EXPECT_LT(cv::norm(after_fourth - after_first), 1.0) << "rest centroid " << after_first << " -> " << after_fourth;
   }
 }
 
