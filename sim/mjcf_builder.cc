@@ -143,7 +143,7 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "\" type=\"" << o.shape << "\" count=\"" << count[0] << " " << count[1] << " "
     << count[2] << "\" spacing=\"" << V(spacing) << "\">\n"
     << "        <skin material=\"object\" rgba=\"" << Rgba(o.color) << "\" texcoord=\"" << (o.grid ? "true" : "false")
-    << "\" inflate=\"" << V(SkinInflate(o)) << "\" subgrid=\"2\"/>\n"
+    << "\" inflate=\"" << V(o.skin_inflate_m) << "\" subgrid=\"2\"/>\n"
     << "        <geom type=\"sphere\" size=\"" << V(o.element_radius_m) << "\" mass=\"" << V(element_mass)
     << "\" friction=\"" << V(o.friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\""
     << " condim=\"3\"/>\n"

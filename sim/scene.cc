@@ -117,10 +117,8 @@ void Scene::Validate(const std::string& source) const {
     }
   }
   need(o.element_radius_m > 0 && o.element_radius_m < 0.03, "object.element_radius_m", o.element_radius_m, "in (0, 0.03) m");
-  if (o.skin_inflate_m != -1) {
-    need(o.skin_inflate_m >= 0 && o.skin_inflate_m <= o.element_radius_m, "object.skin_inflate_m", o.skin_inflate_m,
-         "in [0, element_radius_m] m");
-  }
+  need(o.skin_inflate_m >= 0 && o.skin_inflate_m <= o.element_radius_m, "object.skin_inflate_m", o.skin_inflate_m,
+       "in [0, element_radius_m] m");
   need(o.mass_kg > 0 && o.mass_kg < 5, "object.mass_kg", o.mass_kg, "in (0, 5) kg");
   need(o.stiffness_timeconst_s > 0 && o.stiffness_timeconst_s < 1, "object.stiffness_timeconst_s", o.stiffness_timeconst_s, "in (0, 1) s");
   need(o.coupling_timeconst_s > 0 && o.coupling_timeconst_s < 1, "object.coupling_timeconst_s", o.coupling_timeconst_s, "in (0, 1) s");

@@ -18,10 +18,11 @@ struct ObjectSpec {
   std::array<double, 3> size_m{};         // half extents along x, y, z (radii for an ellipsoid), m
   double element_spacing_m = 0.016;       // distance between neighbouring composite elements, m
   double element_radius_m = 0.006;        // radius of each element sphere, m
-  double skin_inflate_m = -1;             // how far the visible skin lies outside the element grid, m
-                                          // (< 0: element_radius_m). MuJoCo 2.2.2 puts each element
-                                          // sphere one radius inside its body, so the grid is the
-                                          // spheres' outer surface: 0 puts the skin on what the fingers touch
+  double skin_inflate_m = 0;              // how far the visible skin lies outside the element grid, m.
+                                          // MuJoCo 2.2.2 puts each element sphere one radius inside its
+                                          // body, so the grid is the spheres' outer surface: 0 draws the
+                                          // skin on what the fingers touch. A box's faces are inflated
+                                          // apart, which opens see-through seams along its edges.
   double mass_kg = 0.05;                  // total mass of the elements, kg
   double stiffness_timeconst_s = 0.01;    // solref time constant of the shape-keeping constraints:
                                           // larger is softer (foam) and smaller stiffer (rubber)
@@ -36,9 +37,6 @@ struct ObjectSpec {
   bool grid = false;                      // print a grid of black lines on the object (skin texture)
   int grid_lines = 6;                     // lines per direction on the printed grid
 };
-
-// The skin's inflation: skin_inflate_m, or element_radius_m when it is not given.
-inline double SkinInflate(const ObjectSpec& o) { return o.skin_inflate_m < 0 ? o.element_radius_m : o.skin_inflate_m; }
 
 // Composite element counts along x, y, z: size = spacing·(count − 1)/2 on each axis.
 std::array<int, 3> ElementCounts(const ObjectSpec& object);

@@ -97,7 +97,7 @@ TEST(SceneTest, PedestalAndSkinInflateAreValidated) {
   const Scene s = ParseScene(scene("", R"({"height_m": 0.06, "radius_m": 0.03, "glue_radius_m": 0.02})"), "ok.json");
   EXPECT_TRUE(s.pedestal.enabled);
   EXPECT_DOUBLE_EQ(s.pedestal.height_m, 0.06);
-  EXPECT_DOUBLE_EQ(SkinInflate(s.object), s.object.element_radius_m);  // absent: the element radius
+  EXPECT_DOUBLE_EQ(s.object.skin_inflate_m, 0.0);  // absent: on the contact surface
   EXPECT_FALSE(ParseScene(scene("", ""), "ok.json").pedestal.enabled);
   EXPECT_THAT(Message(scene("", R"({"height_m": -0.06, "radius_m": 0.03})")),
               HasSubstr("bad.json: pedestal.height_m = -0.06, expected in [0.01, 0.2] m"));
@@ -112,6 +112,8 @@ TEST(SceneTest, PedestalAndSkinInflateAreValidated) {
               HasSubstr("pedestal.glue_radius_m = 0.02, expected 0 for a cylinder"));
   EXPECT_THAT(Message(scene(", \"skin_inflate_m\": 0.02", "")),
               HasSubstr("bad.json: object.skin_inflate_m = 0.02, expected in [0, element_radius_m] m"));
+  EXPECT_THAT(Message(scene(", \"skin_inflate_m\": -0.001", "")),
+              HasSubstr("bad.json: object.skin_inflate_m = -0.001, expected in [0, element_radius_m] m"));
 }
 
 TEST(SceneTest, EmptyScriptIsRejected) {

@@ -169,6 +169,48 @@ TEST(SimulatorTest, StandingSpongesStayPutOverRepeatedSqueezes) {
   }
 }
 
+// Regions of a binary mask and holes inside them (an 8-connected trace, as the contour is).
+struct MaskTopology {
+  int regions = 0, holes = 0;
+};
+MaskTopology Topology(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  MaskTopology t;
+  for (const cv::Vec4i& h : hierarchy) (h[3] < 0 ? t.regions : t.holes)++;
+  return t;
+}
+
+MaskTopology SilhouetteAtFirstPeak(Scene scene) {
+  const CycleSpec& c = scene.script.cycles[0];
+  const int peak = static_cast<int>((c.close_s + c.hold_s / 2) * scene.render.fps);
+  scene.render.frames = peak + 1;
+  Simulator sim(scene, 1);
+  FrameRecord rec;
+  rec.frame = -1;
+  while (rec.frame + 1 < peak) EXPECT_TRUE(sim.Replay(&rec));
+  EXPECT_TRUE(sim.Next(&rec));
+  EXPECT_GT(rec.state.contact_force_N[0], 1.0) << "frame " << peak << " is not squeezed";
+  return Topology(rec.silhouette);
+}
+
+TEST(SimulatorTest, SqueezedSpongesAreDrawnSolid) {
+  // A box skin inflated by the element radius (the old default) has its faces pushed apart along
+  // their normals, which opens seams along the edges; the renderer culls the inner side seen through
+  // them, so at the peak squeeze the palm showed through the sponge and its bulging front face came
+  // out as a separate strip, in the frame and in the exact mask alike.
+  for (const char* name : {"green_sponge", "orange_sponge", "yellow_sponge", "long_blue_sponge"}) {
+    SCOPED_TRACE(name);
+    const MaskTopology t = SilhouetteAtFirstPeak(ShortScene(name, 1));
+    EXPECT_EQ(t.regions, 1);
+    EXPECT_EQ(t.holes, 0);
+  }
+  Scene inflated = ShortScene("green_sponge", 1);
+  inflated.object.skin_inflate_m = inflated.object.element_radius_m;
+  EXPECT_GT(SilhouetteAtFirstPeak(inflated).regions, 1);  // the test sees the seams
+}
+
 TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
   const Scene scene = ShortScene("orange_sponge", 20);
   const GenerateOptions o = Options(TempDir("truth"), 1);
