@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "common/error.h"
 #include "dataset/truth_checks.h"
 #include "sim/dataset_writer.h"
+#include "sim/ground_truth.h"
 #include "sim/mjcf_builder.h"
 #include "sim/scene.h"
 
@@ -219,7 +221,15 @@ TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
   EXPECT_GT(r.mask_color_agreement, 0.99);
   EXPECT_LE(r.encoder_max_error_counts, 0.5 + 1e-9);  // rounding only
   EXPECT_GE(r.markers, 12);  // rim markers at 160x120 (more at higher resolution)
-  EXPECT_LT(r.marker_boundary_p95_px, 2.0);
+  // At rest every marker lies on the mask boundary (they are chosen there). Squeezed, this tower
+  // leans back (its top edge moves ~6 mm, its glued base stays) and its front face forms the
+  // silhouette, so the top-edge markers end up inside it: not asserted, measured in docs/scenes.md.
+  const dataset::DatasetPaths paths{o.out_dir};
+  const auto markers = dataset::ReadLabeledPoints(paths.Markers(), scene.render.frames);
+  std::vector<dataset::Point2> rest;
+  for (const dataset::LabeledPoint& m : markers[0]) rest.push_back(m.p);
+  const cv::Mat rest_mask = cv::imread(paths.Mask(0).string(), cv::IMREAD_GRAYSCALE);
+  for (double d : DistanceToBoundary(rest, rest_mask)) EXPECT_LE(d, 1.0);
   const dataset::DatasetInfo info = dataset::ReadInfo(o.out_dir / "dataset.json");
   EXPECT_TRUE(info.has_grid);
   EXPECT_EQ(info.frame_count, 20);
