@@ -130,7 +130,9 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "    <light name=\"overhead\" directional=\"true\" pos=\"0 0 1\" dir=\"0 0 -1\" diffuse=\""
     << V3(s.lighting.intensity, s.lighting.intensity, s.lighting.intensity)
     << "\" specular=\"0.1 0.1 0.1\" castshadow=\"false\"/>\n"
-    << "    <geom name=\"background\" type=\"plane\" size=\"1 1 0.01\" pos=\"0 0 -0.001\" material=\"background\""
+    // A plane's third size is its rendering grid spacing: 0.01 m drew 200 x 200 quads in every pass
+    // (40 % of the render time under llvmpipe); the lighting is uniform on it, so 0.5 m draws the same pixels.
+    << "    <geom name=\"background\" type=\"plane\" size=\"1 1 0.5\" pos=\"0 0 -0.001\" material=\"background\""
     << " contype=\"0\" conaffinity=\"0\"/>\n"
     << "    <camera name=\"" << kTopCamera << "\" pos=\"" << V3(o.position_m[0], o.position_m[1], kPalmTopZ + s.camera.height_m)
     << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << V(s.camera.fovy_deg) << "\"/>\n"
