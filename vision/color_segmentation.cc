@@ -100,8 +100,9 @@ void ColorSegmentationParams::Validate() const {
     p << "\n  median_ksize = " << median_ksize << ", expected an odd number >= 1";
   if (close_ksize < 0) p << "\n  close_ksize = " << close_ksize << ", expected >= 0";
   if (min_area_px < 1) p << "\n  min_area_px = " << min_area_px << ", expected >= 1";
-  if (!(grid_value_max > 0 && grid_value_max < 1))
-    p << "\n  grid_value_max = " << grid_value_max << ", expected in (0, 1)";
+  if (!(grid_value_ratio > 0 && grid_value_ratio < 1))
+    p << "\n  grid_value_ratio = " << grid_value_ratio << ", expected in (0, 1)";
+  if (grid_window_px < 1) p << "\n  grid_window_px = " << grid_window_px << ", expected >= 1";
   if (grid_margin_px < 0) p << "\n  grid_margin_px = " << grid_margin_px << ", expected >= 0";
   std::string problems = p.str();
   try {
@@ -456,13 +457,22 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
     } else {
       inner = out->mask(box);
     }
-    const int vmax = static_cast<int>(params_.grid_value_max * 255);
+    // Ink is dark against the paper around it. A grey-level closing fills lines thinner than its
+    // window with the paper's value but keeps steps, so a face turned away from the light (dark,
+    // but no darker than itself) is not taken for printed lines, nor is its edge with a lit face,
+    // while the lines printed on it are (a black top-hat).
+    cv::Mat value, object_value, paper;
+    cv::extractChannel(out->hsv(box), value, 2);
+    value.copyTo(object_value, out->mask(box));
+    const int w = 2 * params_.grid_window_px + 1;
+    cv::morphologyEx(object_value, paper, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, {w, w}));
     std::vector<cv::Point> pts;
     for (int y = 0; y < box.height; ++y) {
       const uchar* m = inner.ptr<uchar>(y);
-      const cv::Vec3b* p = out->hsv.ptr<cv::Vec3b>(box.y + y) + box.x;
+      const uchar* v = value.ptr<uchar>(y);
+      const uchar* bright = paper.ptr<uchar>(y);
       for (int x = 0; x < box.width; ++x)
-        if (m[x] && p[x][2] <= vmax) pts.emplace_back(box.x + x, box.y + y);
+        if (m[x] && v[x] <= params_.grid_value_ratio * bright[x]) pts.emplace_back(box.x + x, box.y + y);
     }
     out->grid_points.resize(static_cast<int>(pts.size()), 2);
     for (int i = 0; i < static_cast<int>(pts.size()); ++i) {

@@ -73,7 +73,9 @@ struct ColorSegmentationParams {
   ContourPoints contour_points = ContourPoints::kBoundary;
   int min_area_px = 30;          // a smaller object is "not found" in that frame, >= 1
   bool detect_grid = false;      // collect grid points (black within tolerance inside the object)
-  double grid_value_max = 0.35;  // "black": V at most this, in (0, 1)
+  double grid_value_ratio = 0.55;  // "black": V at most this fraction of the paper around it (a
+                                  // grey-level closing of V: a shaded face is not ink), in (0, 1)
+  int grid_window_px = 5;         // half-width of that closing, px (wider than a printed line)
   int grid_margin_px = 3;        // grid pixels closer than this to the object's edge are ignored
 
   static GrowingNeuralGasParams DefaultColorGng();

@@ -130,6 +130,42 @@ TEST(ColorSegmentationTest, MergesGridLinesIntoTheObjectAndReturnsThemAsGridPoin
   }
 }
 
+TEST(ColorSegmentationTest, GridPointsAreTheLinesOnAShadedFaceNotTheFace) {
+  // A lit green top face (V 0.62) and, below it, its dark front face (same hue and saturation, V 0.19,
+  // the squeezed sponge's band), each crossed by a printed line darkened to a fifth of its face. An
+  // absolute "black" threshold took the whole dark face for ink; the lines alone are ink.
+  cv::Mat frame(100, 120, CV_8UC3, cv::Scalar(43, 43, 43));
+  cv::rectangle(frame, cv::Rect(20, 20, 81, 41), cv::Scalar(40, 158, 37), cv::FILLED);
+  cv::rectangle(frame, cv::Rect(20, 61, 81, 14), cv::Scalar(12, 48, 11), cv::FILLED);
+  cv::Mat face(frame.size(), CV_8UC1, cv::Scalar(0));
+  cv::rectangle(face, cv::Rect(20, 20, 81, 41), 255, cv::FILLED);
+  const HsvColor color = MeanHsvOfPixels(frame, face);
+  cv::rectangle(frame, cv::Rect(60, 20, 2, 41), cv::Scalar(8, 32, 7), cv::FILLED);  // line on the lit face
+  cv::rectangle(frame, cv::Rect(60, 61, 2, 14), cv::Scalar(2, 10, 2), cv::FILLED);  // line on the dark face
+  ColorSegmentationParams p;
+  p.detect_grid = true;
+  p.grid_margin_px = 2;
+  ColorSegmenter seg(color, p);
+  FrameSegmentation out;
+  seg.Segment(frame, &out);
+  ASSERT_EQ(out.mask.at<uchar>(68, 40), 255);  // the dark face is object (shaded-face rule)
+  int on_lines = 0, on_dark_face = 0;
+  for (int i = 0; i < out.grid_points.rows(); ++i) {
+    const int x = static_cast<int>(out.grid_points(i, 0)), y = static_cast<int>(out.grid_points(i, 1));
+    if (x == 60 || x == 61) {
+      ++on_lines;
+    } else {
+      EXPECT_LT(y, 61) << "grid point on the dark face at " << x << "," << y;
+      on_dark_face += y >= 61;
+    }
+  }
+  EXPECT_GT(on_lines, 40);
+  EXPECT_EQ(on_dark_face, 0);
+  bool line_on_dark_face = false;
+  for (int i = 0; i < out.grid_points.rows(); ++i) line_on_dark_face |= out.grid_points(i, 1) >= 63 && out.grid_points(i, 0) == 60;
+  EXPECT_TRUE(line_on_dark_face);
+}
+
 TEST(ColorSegmentationTest, ContourPointsLieOnTheExactContour) {
   EllipseScene s = testing::Squeezed(EllipseScene{}, 0.2);
   const cv::Mat frame = testing::RenderFrame(s);
