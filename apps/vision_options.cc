@@ -65,6 +65,7 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   if (f.arc_weight >= 0) p.arc_weight = f.arc_weight;
   if (f.ng_epochs >= 0) p.ng.epochs = f.ng_epochs;
   p.keep_order = f.node_order != "off";
+  p.project_nodes = f.project_nodes != "off";
   if (f.shade_min_value >= 0) p.segmentation.shade_min_value = f.shade_min_value;
   p.segmentation.gng.seed = f.seed;
   p.contour_gng.seed = f.seed;
@@ -113,6 +114,11 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--node-order", f->node_order,
                   "on: after each NG fit, an order-preserving assignment to the parts' boundaries keeps node "
                   "order by construction; off: the NG's positions as they are")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--project-nodes", f->project_nodes,
+                  "on: each emitted contour node is the NG node moved onto its nearest point of the traced "
+                  "boundary (the NG keeps its own nodes); off: the NG's nodes as they are")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "Seed of the GNG and NG input sequences")->capture_default_str();

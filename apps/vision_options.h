@@ -30,6 +30,7 @@ struct VisionFlags {
   double shade_min_value = -1;  // shaded-face V floor (0 = off)
   int close = -1;              // --close: grid closing aperture (-1 = default: 7 on gridded objects)
   std::string node_order = "on";  // on: order-preserving assignment after each NG fit; off: NG only
+  std::string project_nodes = "on";  // on: emitted contour nodes on the traced boundary; off: NG centroids
   uint64_t seed = 1;          // seed of the GNG and NG input sequences
 };
 

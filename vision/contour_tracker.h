@@ -49,6 +49,12 @@ struct ContourTrackerParams {
   // along the contour. false: the NG's positions as they are.
   bool keep_order = true;
   NodeOrderParams order;
+  // Emitted contour nodes (track.csv, contours()) are the NG nodes moved to within half a pixel of the
+  // traced boundary chain (an NG node is a centroid of contour points and lies off a cornered or tightly
+  // curved contour), and where the chord between two id-neighbours cuts a corner of the chain by more
+  // than 1 px, the nearer of the two put on the corner (if that brings both its chords closer). The
+  // NG itself keeps its unmoved nodes. Needs ContourPoints::kBoundary. false: the NG's nodes as they are.
+  bool project_nodes = true;
   int motion_threshold = 8;      // grey levels: a pixel "changed" when |I_t - I_ref| exceeds this
   int motion_min_pixels = 1;     // motion when at least this many pixels changed, >= 1
   bool search_window = true;     // segment in a window around the last object (whole frame if it
@@ -111,6 +117,7 @@ class ContourTracker {
   void SetContourFromNodes();
   void UpdateWindow();
   void CollectNodes();
+  void ProjectNodesOntoContour();
   void ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out);
   void KeepOrder();
   void RestoreThinNodes();

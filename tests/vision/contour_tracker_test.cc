@@ -14,6 +14,11 @@ using ::testing::HasSubstr;
 using dataset::TrackStatus;
 using testing::EllipseScene;
 
+// A box's corner is cut this much less with emitted nodes on the boundary and its corners (px; measured
+// 2.00 -> 1.73, EmittedNodesSitOnSharpCornersOfABox) and the markers may move this much (px).
+constexpr double kCornerGainPx = 0.15;
+constexpr double kCornerMarkerCostPx = 0.3;
+
 Polygon ContourOf(const dataset::TrackFrame& f, int n) {
   Polygon p;
   for (int i = 0; i < n; ++i) p.emplace_back(f.nodes[i].x, f.nodes[i].y);
@@ -82,6 +87,26 @@ TEST(ContourTrackerTest, TracksARoundedBoxWithinTwoPixelsAtItsCorners) {
   const RunResult r = TrackSequence(SqueezeSequence(s, 20, 0.15));
   EXPECT_LT(r.max_hausdorff, 2.0);
   EXPECT_EQ(r.swaps, 0);
+}
+
+TEST(ContourTrackerTest, EmittedNodesSitOnSharpCornersOfABox) {
+  // A box with sharp corners (superellipse exponent 40): NG nodes ~5 px apart straddle each corner
+  // and their chord cuts it by up to 5 / 2 sqrt 2 = 1.8 px; emitted on the boundary, with the nearer
+  // node on the corner, they cut it by less.
+  EllipseScene s;
+  s.a = 45;
+  s.b = 28;
+  s.exponent = 40;
+  s.shading = 0;
+  const std::vector<EllipseScene> seq = SqueezeSequence(s, 12, 0.1);
+  ContourTrackerParams off;
+  off.project_nodes = false;
+  const RunResult a = TrackSequence(seq, off);
+  const RunResult b = TrackSequence(seq);
+  EXPECT_LT(b.max_hausdorff, a.max_hausdorff - kCornerGainPx) << a.max_hausdorff << " without";
+  EXPECT_EQ(b.swaps, 0);
+  // Corner moves are along the contour by at most half a node spacing: markers stay as close.
+  EXPECT_LT(b.mean_marker, a.mean_marker + kCornerMarkerCostPx) << b.mean_marker << " vs " << a.mean_marker;
 }
 
 TEST(ContourTrackerTest, NodesFollowMaterialMarkersUnderAModerateSqueeze) {
