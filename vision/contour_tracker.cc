@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -509,20 +510,40 @@ void ContourTracker::ProjectNodesOntoContour() {
   const std::vector<int>& starts = seg_.part_starts;
   if (pts.rows() < 2 || starts.size() < 2) return;
   const int K = contour_nodes_;
+  const int n_pts = static_cast<int>(pts.rows());
+  // Chain points bucketed in cells of kMaxProjectionPx: every point within that distance of a node lies
+  // in the 3 x 3 cells around it.
+  const float x_min = pts.col(0).minCoeff(), y_min = pts.col(1).minCoeff();
+  const int cols = static_cast<int>((pts.col(0).maxCoeff() - x_min) / kMaxProjectionPx) + 1;
+  const int rows = static_cast<int>((pts.col(1).maxCoeff() - y_min) / kMaxProjectionPx) + 1;
+  std::vector<int> head(static_cast<size_t>(cols) * rows, -1), next(n_pts, -1), point_part(n_pts, 0);
+  for (size_t p = 0; p + 1 < starts.size(); ++p)
+    for (int j = starts[p]; j < starts[p + 1]; ++j) point_part[j] = static_cast<int>(p);
+  for (int j = 0; j < n_pts; ++j) {
+    const int c = static_cast<int>((pts(j, 0) - x_min) / kMaxProjectionPx);
+    const int r = static_cast<int>((pts(j, 1) - y_min) / kMaxProjectionPx);
+    int& h = head[static_cast<size_t>(r) * cols + c];
+    next[j] = h;
+    h = j;
+  }
   std::vector<int> chain_index(K, -1), chain_part(K, -1);
   for (int i = 0; i < K; ++i) {
     const float x = nodes_(i, 0), y = nodes_(i, 1);
-    // Nearest chain point, then the nearer of its two chain segments.
-    int best = 0, part = 0;
-    float best_d = 1e30f;
-    for (size_t p = 0; p + 1 < starts.size(); ++p)
-      for (int j = starts[p]; j < starts[p + 1]; ++j) {
-        const float dx = pts(j, 0) - x, dy = pts(j, 1) - y;
-        const float d = dx * dx + dy * dy;
-        if (d < best_d) best_d = d, best = j, part = static_cast<int>(p);
-      }
+    // Nearest chain point (within kMaxProjectionPx), then the nearer of its two chain segments.
+    int best = -1;
+    float best_d = kMaxProjectionPx * kMaxProjectionPx;
+    const int c0 = static_cast<int>(std::floor((x - x_min) / kMaxProjectionPx));
+    const int r0 = static_cast<int>(std::floor((y - y_min) / kMaxProjectionPx));
+    for (int r = std::max(r0 - 1, 0); r <= std::min(r0 + 1, rows - 1); ++r)
+      for (int c = std::max(c0 - 1, 0); c <= std::min(c0 + 1, cols - 1); ++c)
+        for (int j = head[static_cast<size_t>(r) * cols + c]; j >= 0; j = next[j]) {
+          const float dx = pts(j, 0) - x, dy = pts(j, 1) - y;
+          const float d = dx * dx + dy * dy;
+          if (d < best_d || (d == best_d && best >= 0 && j < best) || (d == best_d && best < 0)) best_d = d, best = j;
+        }
+    if (best < 0) continue;  // far from every chain: leave it
+    const int part = point_part[best];
     const int a = starts[part], b = starts[part + 1];
-    if (best_d > kMaxProjectionPx * kMaxProjectionPx) continue;  // far from every chain: leave it
     chain_index[i] = best;
     chain_part[i] = part;
     float qx = pts(best, 0), qy = pts(best, 1);
