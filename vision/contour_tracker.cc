@@ -539,7 +539,8 @@ void ContourTracker::ProjectNodesOntoContour() {
         for (int j = head[static_cast<size_t>(r) * cols + c]; j >= 0; j = next[j]) {
           const float dx = pts(j, 0) - x, dy = pts(j, 1) - y;
           const float d = dx * dx + dy * dy;
-          if (d < best_d || (d == best_d && best >= 0 && j < best) || (d == best_d && best < 0)) best_d = d, best = j;
+          // Ties go to the lowest index, whatever order the cells are visited in.
+          if (d < best_d || (d == best_d && (best < 0 || j < best))) best_d = d, best = j;
         }
     if (best < 0) continue;  // far from every chain: leave it
     const int part = point_part[best];

@@ -137,6 +137,14 @@ cv::Point2d Centroid(const std::vector<dataset::Point2>& contour) {
   return c / static_cast<double>(std::max<size_t>(1, contour.size()));
 }
 
+// Replays the frames before `frame` without rendering, then renders `frame` into *rec (rec->frame
+// is the last frame done, -1 before the first).
+void RenderFrameAfterReplay(Simulator& sim, int frame, FrameRecord* rec) {
+  while (rec->frame + 1 < frame) EXPECT_TRUE(sim.Replay(rec));
+  EXPECT_TRUE(sim.Next(rec));
+  EXPECT_EQ(rec->frame, frame);
+}
+
 TEST(SimulatorTest, StandingSpongesStayPutOverRepeatedSqueezes) {
   // Loose on the palm, the standing sponges walked away from F3 by ~5 px (320x240) per squeeze cycle
   // until the fingertips closed above them; glued to their plate they come back to the same rest
@@ -157,9 +165,7 @@ TEST(SimulatorTest, StandingSpongesStayPutOverRepeatedSqueezes) {
     Simulator sim(scene, 1);
     FrameRecord rec;
     auto rest_centroid = [&](int frame) {
-      while (rec.frame + 1 < frame) EXPECT_TRUE(sim.Replay(&rec));
-      EXPECT_TRUE(sim.Next(&rec));
-      EXPECT_EQ(rec.frame, frame);
+      RenderFrameAfterReplay(sim, frame, &rec);
       EXPECT_LT(rec.state.contact_force_N[0] + rec.state.contact_force_N[1], 0.5) << "frame " << frame << " is not at rest";
       return Centroid(rec.contour);
     };
@@ -191,8 +197,7 @@ MaskTopology SilhouetteAtFirstPeak(Scene scene) {
   Simulator sim(scene, 1);
   FrameRecord rec;
   rec.frame = -1;
-  while (rec.frame + 1 < peak) EXPECT_TRUE(sim.Replay(&rec));
-  EXPECT_TRUE(sim.Next(&rec));
+  RenderFrameAfterReplay(sim, peak, &rec);
   EXPECT_GT(rec.state.contact_force_N[0], 1.0) << "frame " << peak << " is not squeezed";
   return Topology(rec.silhouette);
 }

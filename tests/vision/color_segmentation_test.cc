@@ -150,10 +150,12 @@ TEST(ColorSegmentationTest, GridPointsAreTheLinesOnAShadedFaceNotTheFace) {
   seg.Segment(frame, &out);
   ASSERT_EQ(out.mask.at<uchar>(68, 40), 255);  // the dark face is object (shaded-face rule)
   int on_lines = 0, on_dark_face = 0;
+  bool line_on_dark_face = false;
   for (int i = 0; i < out.grid_points.rows(); ++i) {
     const int x = static_cast<int>(out.grid_points(i, 0)), y = static_cast<int>(out.grid_points(i, 1));
     if (x == 60 || x == 61) {
       ++on_lines;
+      line_on_dark_face |= x == 60 && y >= 63;
     } else {
       EXPECT_LT(y, 61) << "grid point on the dark face at " << x << "," << y;
       on_dark_face += y >= 61;
@@ -161,8 +163,6 @@ TEST(ColorSegmentationTest, GridPointsAreTheLinesOnAShadedFaceNotTheFace) {
   }
   EXPECT_GT(on_lines, 40);
   EXPECT_EQ(on_dark_face, 0);
-  bool line_on_dark_face = false;
-  for (int i = 0; i < out.grid_points.rows(); ++i) line_on_dark_face |= out.grid_points(i, 1) >= 63 && out.grid_points(i, 0) == 60;
   EXPECT_TRUE(line_on_dark_face);
 }
 
