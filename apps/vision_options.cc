@@ -66,6 +66,7 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   if (f.ng_epochs >= 0) p.ng.epochs = f.ng_epochs;
   p.keep_order = f.node_order != "off";
   p.project_nodes = f.project_nodes != "off";
+  if (f.realign >= 0) p.realign_px = f.realign;
   if (f.shade_min_value >= 0) p.segmentation.shade_min_value = f.shade_min_value;
   p.segmentation.gng.seed = f.seed;
   p.contour_gng.seed = f.seed;
@@ -121,6 +122,10 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
                   "boundary (the NG keeps its own nodes); off: the NG's nodes as they are")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  cmd->add_option("--realign", f->realign,
+                  "Drift correction: on a frame whose traced boundary lies within this many px of the first "
+                  "frame's everywhere, the nodes go back to their first-frame places (default 1; 0 = off)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", f->seed, "Seed of the GNG and NG input sequences")->capture_default_str();
 }
 

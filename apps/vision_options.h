@@ -31,6 +31,7 @@ struct VisionFlags {
   int close = -1;              // --close: grid closing aperture (-1 = default: 7 on gridded objects)
   std::string node_order = "on";  // on: order-preserving assignment after each NG fit; off: NG only
   std::string project_nodes = "on";  // on: emitted contour nodes on the traced boundary; off: NG centroids
+  double realign = -1;        // --realign: drift-correction tolerance, px (-1 = the tracker's default)
   uint64_t seed = 1;          // seed of the GNG and NG input sequences
 };
 

@@ -75,6 +75,7 @@ void ContourTrackerParams::Validate() const {
     p << "\n  order.min_block_fraction = " << order.min_block_fraction << ", expected in [0, 1]";
   if (order.min_block < 1) p << "\n  order.min_block = " << order.min_block << ", expected >= 1";
   if (order.max_parts < 1) p << "\n  order.max_parts = " << order.max_parts << ", expected >= 1";
+  if (!(realign_px >= 0)) p << "\n  realign_px = " << realign_px << ", expected >= 0";
   if (!(min_area_ratio > 0 && min_area_ratio <= 1))
     p << "\n  min_area_ratio = " << min_area_ratio << ", expected in (0, 1]";
   std::string problems = p.str();
@@ -253,6 +254,13 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
     }
     if (grid_ng_) settle(grid_ng_.get(), seg_.grid_points);
     KeepOrder();
+    first_outline_ = OutlineMatcher();
+    if (params_.realign_px > 0 && params_.segmentation.contour_points == ContourPoints::kBoundary &&
+        seg_.part_starts.size() == 2) {
+      first_outline_ = OutlineMatcher(seg_.contour_points, 0, seg_.part_starts[1], seg_.area_px, size_);
+      first_rows_ = ng_->nodes();
+      if (grid_ng_) first_grid_rows_ = grid_ng_->nodes();
+    }
   }
   CollectNodes();
   if (params_.method == TrackMethod::kNeuralGas) SetContourFromNodes();
@@ -319,6 +327,9 @@ bool ContourTracker::Fit(const cv::Mat& bgr, long frame) {
     // grid is not seen in this frame.
     if (seg_.contour_points.rows() < contour_nodes_) {
       ok = false;
+    } else if (RealignToFirstFrame()) {
+      CollectNodes();
+      SetContourFromNodes();
     } else {
       // Thin parts (node_order.h: e.g. a strip of side face) are left out of the NG's inputs: their
       // length-proportional pull would draw rim nodes off the rim; the order step gives them the few
@@ -413,6 +424,18 @@ void ContourTracker::KeepOrder() {
   thin_rows_.resize(static_cast<int>(thin_nodes_.size()), ng_->nodes().cols());
   for (size_t k = 0; k < thin_nodes_.size(); ++k) thin_rows_.row(static_cast<int>(k)) = ng_->nodes().row(thin_nodes_[k]);
   if (r.moved > 0) ng_->set_nodes(std::move(w));
+}
+
+bool ContourTracker::RealignToFirstFrame() {
+  if (first_outline_.empty() || seg_.part_starts.size() != 2 ||
+      !first_outline_.Matches(seg_.contour_points, 0, seg_.part_starts[1], seg_.area_px, params_.realign_px)) {
+    return false;
+  }
+  ng_->set_nodes(first_rows_);
+  if (grid_ng_) grid_ng_->set_nodes(first_grid_rows_);
+  thin_nodes_.clear();
+  ++times_.realigned;
+  return true;
 }
 
 void ContourTracker::RestoreThinNodes() {

@@ -22,6 +22,7 @@
 #include "vision/growing_neural_gas.h"
 #include "vision/neural_gas.h"
 #include "vision/node_order.h"
+#include "vision/outline_match.h"
 #include "vision/polygon.h"
 
 namespace softbench::vision {
@@ -55,6 +56,12 @@ struct ContourTrackerParams {
   // than 1 px, the nearer of the two put on the corner (if that brings both its chords closer). The
   // NG itself keeps its unmoved nodes. Needs ContourPoints::kBoundary. false: the NG's nodes as they are.
   bool project_nodes = true;
+  // Drift correction (vision/outline_match.h): on a fitted frame where the object is one part and its
+  // traced boundary lies within realign_px of the first frame's everywhere (the object is back in its
+  // first-frame outline), the nodes are put back where they were on the first frame instead of being
+  // refitted, so a shift along the rim left by a squeeze does not outlast it. 0 = off. Needs
+  // ContourPoints::kBoundary and a first frame where the object is one part.
+  double realign_px = 1.0;       // >= 0
   int motion_threshold = 8;      // grey levels: a pixel "changed" when |I_t - I_ref| exceeds this
   int motion_min_pixels = 1;     // motion when at least this many pixels changed, >= 1
   bool search_window = true;     // segment in a window around the last object (whole frame if it
@@ -81,6 +88,7 @@ struct TrackerTimes {
   long fitted = 0;             // frames fitted (motion, object found)
   long held = 0;               // frames held (no motion)
   long lost = 0;               // frames lost
+  long realigned = 0;          // fitted frames whose nodes were put back to the first frame's (realign_px)
 };
 
 class ContourTracker {
@@ -120,6 +128,7 @@ class ContourTracker {
   void ProjectNodesOntoContour();
   void ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out);
   void KeepOrder();
+  bool RealignToFirstFrame();
   void RestoreThinNodes();
   void RefitUntilSettled(const PointMatrix& samples, const std::vector<int>& part_starts, long frame);
   bool Fit(const cv::Mat& bgr, long frame);
@@ -146,6 +155,9 @@ class ContourTracker {
   std::vector<int> thin_nodes_;
   PointMatrix thin_rows_;
   int first_area_px_ = 0;
+  // The first frame's outline and NG rows (contour, grid), for the drift correction (realign_px).
+  OutlineMatcher first_outline_;
+  PointMatrix first_rows_, first_grid_rows_;
   std::vector<Polygon> contours_;
   Polygon empty_;
   cv::Mat gray_, reference_gray_;

@@ -118,6 +118,36 @@ TEST(ContourTrackerTest, NodesFollowMaterialMarkersUnderAModerateSqueeze) {
   EXPECT_LT(std::fabs(r.last_marker - r.first_marker), 1.0);  // back at rest: no drift
 }
 
+TEST(ContourTrackerTest, NodesGoBackToTheirFirstFramePlacesWhenTheOutlineIsBack) {
+  // A squeeze and back: the last frame is the first frame's disc again, so its nodes are the first
+  // frame's exactly (drift correction); squeezed frames are fitted. Off, no frame is realigned.
+  const std::vector<EllipseScene> seq = SqueezeSequence(EllipseScene{}, 30, 0.25);
+  for (const double realign_px : {1.0, 0.0}) {
+    ContourTrackerParams p;
+    p.realign_px = realign_px;
+    ContourTracker t(p);
+    const dataset::TrackFrame first = t.Start(testing::RenderFrame(seq[0]));
+    dataset::TrackFrame f, peak;
+    for (size_t i = 1; i < seq.size(); ++i) {
+      f = t.Next(testing::RenderFrame(seq[i]));
+      if (i == seq.size() / 2) peak = f;
+    }
+    ASSERT_EQ(f.status, TrackStatus::kFitted);
+    ASSERT_EQ(f.nodes.size(), first.nodes.size());
+    EXPECT_NE(peak.nodes[0].y, first.nodes[0].y) << realign_px;
+    if (realign_px > 0) {
+      EXPECT_GE(t.times().realigned, 1);
+      EXPECT_LT(t.times().realigned, static_cast<long>(seq.size()) / 4);  // only near rest
+      for (size_t k = 0; k < f.nodes.size(); ++k) {
+        EXPECT_EQ(f.nodes[k].x, first.nodes[k].x) << "node " << k;
+        EXPECT_EQ(f.nodes[k].y, first.nodes[k].y) << "node " << k;
+      }
+    } else {
+      EXPECT_EQ(t.times().realigned, 0);
+    }
+  }
+}
+
 TEST(ContourTrackerTest, ChanVeseBaselineTracksTheSameSequence) {
   ContourTrackerParams p;
   p.method = TrackMethod::kChanVese;
@@ -218,6 +248,7 @@ TEST(ContourTrackerTest, RejectsInvalidParametersNamingEachField) {
   p.motion_min_pixels = 0;
   p.ng.epochs = 0;
   p.segmentation.tolerance.v = 2;
+  p.realign_px = -1;
   try {
     ContourTracker{p};
     FAIL();
@@ -226,6 +257,7 @@ TEST(ContourTrackerTest, RejectsInvalidParametersNamingEachField) {
     EXPECT_THAT(e.what(), HasSubstr("motion_min_pixels = 0, expected >= 1"));
     EXPECT_THAT(e.what(), HasSubstr("epochs = 0, expected >= 1"));
     EXPECT_THAT(e.what(), HasSubstr("v = 2, expected in (0, 1]"));
+    EXPECT_THAT(e.what(), HasSubstr("realign_px = -1, expected >= 0"));
   }
 }
 

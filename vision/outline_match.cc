@@ -1,0 +1,45 @@
+#include "vision/outline_match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace softbench::vision {
+
+OutlineMatcher::OutlineMatcher(const PointMatrix& points, int begin, int end, int area_px, cv::Size size)
+    : area_px_(area_px) {
+  if (end - begin < 3 || size.area() <= 0) return;
+  std::vector<cv::Point> chain;
+  chain.reserve(end - begin);
+  for (int i = begin; i < end; ++i) {
+    chain.emplace_back(static_cast<int>(std::lround(points(i, 0))), static_cast<int>(std::lround(points(i, 1))));
+    const int j = i + 1 < end ? i + 1 : begin;
+    length_px_ += std::hypot(points(j, 0) - points(i, 0), points(j, 1) - points(i, 1));
+  }
+  // Outline pixels 0, the rest 255: the distance transform gives each pixel's distance to the outline.
+  cv::Mat outline(size, CV_8U, cv::Scalar(255));
+  cv::polylines(outline, std::vector<std::vector<cv::Point>>{chain}, true, cv::Scalar(0));
+  cv::distanceTransform(outline, distance_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+}
+
+double OutlineMatcher::Distance(const PointMatrix& points, int begin, int end) const {
+  if (empty()) return std::numeric_limits<double>::infinity();
+  double worst = 0;
+  for (int i = begin; i < end; ++i) {
+    const int x = static_cast<int>(std::lround(points(i, 0))), y = static_cast<int>(std::lround(points(i, 1)));
+    if (x < 0 || y < 0 || x >= distance_.cols || y >= distance_.rows) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, static_cast<double>(distance_.at<float>(y, x)));
+  }
+  return worst;
+}
+
+bool OutlineMatcher::Matches(const PointMatrix& points, int begin, int end, int area_px, double tolerance_px) const {
+  if (empty() || end - begin < 3) return false;
+  if (std::abs(area_px - area_px_) > tolerance_px * length_px_) return false;
+  return Distance(points, begin, end) <= tolerance_px;
+}
+
+}  // namespace softbench::vision
