@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "learning/random_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::learning {
 
@@ -102,7 +102,7 @@ void Mlp::ForwardOne(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd
 Eigen::VectorXd InitialParameters(const MlpShape& shape, uint64_t seed) {
   shape.Validate("network shape");
   const Layout at(shape);
-  internal::SeededRandom random(seed);
+  SeededRandom random(seed);
   Eigen::VectorXd w(at.end);
   Eigen::Map<Eigen::MatrixXd> w1(w.data() + at.w1, shape.hidden, shape.inputs);
   Eigen::Map<Eigen::VectorXd> b1(w.data() + at.b1, shape.hidden);

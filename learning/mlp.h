@@ -57,7 +57,7 @@ class Mlp {
 // Seeded initial weights: Nguyen & Widrow (1990) for the hidden layer (each row of W1 scaled to norm
 // 0.7·hidden^(1/inputs), biases spread over the same range, so the tanh units' active regions tile the
 // unit input cube), small uniform ±0.5/√hidden for the output layer. Same seed → same weights
-// everywhere (the generator is in learning/random_internal.h).
+// everywhere (the generator is in common/seeded_random.h).
 Eigen::VectorXd InitialParameters(const MlpShape& shape, uint64_t seed);
 
 // The full-batch mean squared error E(w) = 1/(N·O) Σ (y − t)² over N samples and O outputs, and its

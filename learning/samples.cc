@@ -5,7 +5,7 @@
 #include <map>
 
 #include "common/error.h"
-#include "learning/random_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::learning {
 
@@ -183,7 +183,7 @@ Split SplitRandom(int count, double test_fraction, uint64_t seed) {
   test_count = std::clamp(test_count, 1, count - 1);
   std::vector<int> order(count);
   for (int i = 0; i < count; ++i) order[i] = i;
-  internal::SeededRandom random(seed);
+  SeededRandom random(seed);
   random.Shuffle(&order);
   Split split;
   split.test.assign(order.begin(), order.begin() + test_count);
@@ -203,7 +203,7 @@ Split SplitByCycle(const std::vector<int>& cycle_of_sample, double test_fraction
   }
   std::vector<int> cycles;
   for (const auto& [c, size] : sizes) cycles.push_back(c);
-  internal::SeededRandom random(seed);
+  SeededRandom random(seed);
   random.Shuffle(&cycles);
 
   // Take shuffled cycles into the test set while that brings it nearer the target size.

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
-#include "vision/rng_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::vision {
 namespace {
@@ -104,7 +104,7 @@ GrowingNeuralGasResult TrainGrowingNeuralGas(const PointMatrix& samples,
   }
   if (!samples.allFinite()) throw InputError("growing neural gas: samples contain NaN or infinity");
 
-  internal::SplitMix64 rng(params.seed);
+  SeededRandom rng(params.seed);
   Network net(dim, params.max_nodes);
   const float* data = samples.data();
   auto sample = [&](int i) { return data + static_cast<size_t>(i) * dim; };

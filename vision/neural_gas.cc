@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
-#include "vision/rng_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::vision {
 
@@ -238,7 +238,7 @@ double NeuralGas::FitOnline(const PointMatrix& samples, uint64_t run_index) {
   const int dim = static_cast<int>(nodes_.cols());
   const int n = static_cast<int>(samples.rows());
   const long t_max = std::max<long>(params_.min_steps, std::lround(params_.steps_per_node * r));
-  internal::SplitMix64 rng(params_.seed ^ (0xD1B54A32D192ED03ull * (run_index + 1)));
+  SeededRandom rng(params_.seed ^ (0xD1B54A32D192ED03ull * (run_index + 1)));
 
   std::vector<float> dist(r);
   std::vector<int> order(r);

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
-#include "learning/random_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::learning {
 namespace {
@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 constexpr double kGradientRelativeTolerance = 1e-6;
 
 Eigen::MatrixXd RandomMatrix(int rows, int cols, uint64_t seed) {
-  internal::SeededRandom random(seed);
+  SeededRandom random(seed);
   Eigen::MatrixXd m(rows, cols);
   for (int c = 0; c < cols; ++c) {
     for (int r = 0; r < rows; ++r) m(r, c) = random.Uniform(0.0, 1.0);

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
-#include "vision/rng_internal.h"
+#include "common/seeded_random.h"
 
 namespace softbench::vision {
 namespace {
@@ -56,7 +56,7 @@ TEST(GrowingNeuralGasTest, NodesLieOnTheSampledCircle) {
 
 TEST(GrowingNeuralGasTest, LearnsTheTopologyOfTwoClusters) {
   // Two separated blobs: every edge must stay inside one blob.
-  internal::SplitMix64 rng(7);
+  SeededRandom rng(7);
   PointMatrix x(2000, 2);
   for (int i = 0; i < 2000; ++i) {
     const double ox = i % 2 ? 100 : 0;
