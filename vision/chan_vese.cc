@@ -9,6 +9,31 @@
 #include "common/error.h"
 
 namespace softbench::vision {
+namespace {
+
+// Sums of the image u over {phi > 0} and {phi <= 0} and their pixel counts: the numerators and
+// denominators of the region means c1, c2 (Chan & Vese 2001, eqs. 6-7, with the sharp Heaviside).
+struct RegionSums {
+  double in = 0, out = 0;
+  long n_in = 0, n_out = 0;
+};
+
+RegionSums SumByRegion(const cv::Mat& phi, const cv::Mat& u0) {
+  RegionSums s;
+  const int w = u0.cols, h = u0.rows;
+  for (int y = 0; y < h; ++y) {
+    const float* p = phi.ptr<float>(y);
+    const float* u = u0.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      if (p[x] > 0) s.in += u[x], ++s.n_in;
+      else s.out += u[x];
+    }
+  }
+  s.n_out = static_cast<long>(w) * h - s.n_in;
+  return s;
+}
+
+}  // namespace
 
 void ChanVeseParams::Validate() const {
   std::ostringstream p;
@@ -78,20 +103,10 @@ void ChanVeseSegmenter::SeedFarRegions() {
   // term favours the other side (lambda1 (u - c1)^2 vs lambda2 (u - c2)^2, c1 and c2 the current
   // means) change side first, and the distances are computed afresh over the whole image.
   if (phi_.empty() || phi_.size() != u0_.size()) return;
-  double s_in = 0, s_out = 0;
-  long n_in = 0;
+  const RegionSums sums = SumByRegion(phi_, u0_);
+  if (sums.n_in == 0 || sums.n_out == 0) return;
+  const float c1 = static_cast<float>(sums.in / sums.n_in), c2 = static_cast<float>(sums.out / sums.n_out);
   const int w = u0_.cols, h = u0_.rows;
-  for (int y = 0; y < h; ++y) {
-    const float* p = phi_.ptr<float>(y);
-    const float* u = u0_.ptr<float>(y);
-    for (int x = 0; x < w; ++x) {
-      if (p[x] > 0) s_in += u[x], ++n_in;
-      else s_out += u[x];
-    }
-  }
-  const long n_out = static_cast<long>(w) * h - n_in;
-  if (n_in == 0 || n_out == 0) return;
-  const float c1 = static_cast<float>(s_in / n_in), c2 = static_cast<float>(s_out / n_out);
   const float l1 = static_cast<float>(params_.lambda1), l2 = static_cast<float>(params_.lambda2);
   const float band = static_cast<float>(params_.band_px);
   long flipped = 0;
@@ -146,19 +161,9 @@ int ChanVeseSegmenter::Segment(const cv::Mat& image) {
   int it = 0;
   while (it < max_iter) {
     // Region means c1, c2 (eqs. 6-7, with the sharp Heaviside).
-    double s_in = 0, s_out = 0;
-    long n_in = 0;
-    for (int y = 0; y < h; ++y) {
-      const float* p = phi_.ptr<float>(y);
-      const float* u = u0_.ptr<float>(y);
-      for (int x = 0; x < w; ++x) {
-        if (p[x] > 0) s_in += u[x], ++n_in;
-        else s_out += u[x];
-      }
-    }
-    const long n_out = static_cast<long>(w) * h - n_in;
-    const float c1 = n_in ? static_cast<float>(s_in / n_in) : 0.f;
-    const float c2 = n_out ? static_cast<float>(s_out / n_out) : 0.f;
+    const RegionSums sums = SumByRegion(phi_, u0_);
+    const float c1 = sums.n_in ? static_cast<float>(sums.in / sums.n_in) : 0.f;
+    const float c2 = sums.n_out ? static_cast<float>(sums.out / sums.n_out) : 0.f;
 
     // Explicit steps of eq. 9 on the band |phi| < band_px, until the next re-initialisation. The
     // step is normalised by the largest |force| in the band (a CFL rule), so the front moves at the
