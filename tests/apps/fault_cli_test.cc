@@ -7,13 +7,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
 #include "common/content_hash.h"
 #include "tests/apps/child_process.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/apps/scratch_paths.h"
 
 namespace softbench {
 namespace {
@@ -22,32 +22,9 @@ using ::testing::HasSubstr;
 using Clock = std::chrono::steady_clock;
 
 // Scratch paths of the running test, removed when it passes (kept for a look when it fails).
-std::vector<fs::path>& ScratchPaths() {
-  static std::vector<fs::path> paths;
-  return paths;
-}
+fs::path Scratch(const std::string& name) { return ScratchPath("softbench_fault_cli_", name); }
 
-fs::path Scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("softbench_fault_cli_" + std::to_string(getpid()) + "_" +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name);
-  fs::remove_all(p);
-  fs::remove_all(AtomicOutputDir::ResumableStaging(p));
-  ScratchPaths().push_back(p);
-  return p;
-}
-
-class FaultCliTest : public ::testing::Test {
- protected:
-  void TearDown() override {
-    if (HasFailure()) return;
-    for (const fs::path& p : ScratchPaths()) {
-      fs::remove_all(p);
-      fs::remove_all(AtomicOutputDir::ResumableStaging(p));
-    }
-    ScratchPaths().clear();
-  }
-};
+class FaultCliTest : public ScratchTest {};
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Scratch("log.txt")); }
 

@@ -3,15 +3,14 @@
 // missing jobs; a job is the same dataset as the equivalent single generate; bad sweep input.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
 #include "common/content_hash.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/apps/scratch_paths.h"
 
 namespace softbench {
 namespace {
@@ -22,32 +21,9 @@ using ::testing::StartsWith;
 const std::string kProgram = std::string(SOFTBENCH_BINARY_DIR) + "/apps/softbench";
 
 // Scratch paths of the running test, removed when it passes (kept for a look when it fails).
-std::vector<fs::path>& ScratchPaths() {
-  static std::vector<fs::path> paths;
-  return paths;
-}
+fs::path Scratch(const std::string& name) { return ScratchPath("softbench_sweep_cli_", name); }
 
-fs::path Scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() /
-                     ("softbench_sweep_cli_" + std::to_string(getpid()) + "_" +
-                      ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name);
-  fs::remove_all(p);
-  fs::remove_all(AtomicOutputDir::ResumableStaging(p));
-  ScratchPaths().push_back(p);
-  return p;
-}
-
-class SweepCliTest : public ::testing::Test {
- protected:
-  void TearDown() override {
-    if (HasFailure()) return;
-    for (const fs::path& p : ScratchPaths()) {
-      fs::remove_all(p);
-      fs::remove_all(AtomicOutputDir::ResumableStaging(p));
-    }
-    ScratchPaths().clear();
-  }
-};
+class SweepCliTest : public ScratchTest {};
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Scratch("log.txt")); }
 
