@@ -23,6 +23,7 @@
 #include "dataset/dataset.h"
 #include "learning/model_store.h"
 #include "learning/training_data.h"
+#include "tests/apps/in_process_cli.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::apps {
@@ -69,33 +70,11 @@ fs::path MakeDataset(const std::string& name,
   return dir;
 }
 
-// Runs `softbench ARGS` in-process; returns stdout; InputError propagates.
-std::string RunSoftbench(std::vector<std::string> args) {
-  CLI::App app;
-  app.require_subcommand(1);
-  AddLearningCommands(app);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  ::testing::internal::CaptureStdout();
-  try {
-    app.parse(reversed);
-  } catch (...) {
-    std::fflush(stdout);
-    ::testing::internal::GetCapturedStdout();
-    throw;
-  }
-  std::fflush(stdout);
-  return ::testing::internal::GetCapturedStdout();
-}
+// `softbench ARGS` in-process: its stdout; InputError propagates.
+std::string RunSoftbench(const std::vector<std::string>& args) { return RunInProcess(AddLearningCommands, args); }
 
 // The InputError message of `softbench ARGS`, or "" when it succeeds.
-std::string ErrorOf(std::vector<std::string> args) {
-  try {
-    RunSoftbench(std::move(args));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ErrorOf(const std::vector<std::string>& args) { return InputErrorOf(AddLearningCommands, args); }
 
 const fs::path& TrainedModel() {
   static const fs::path model = [] {

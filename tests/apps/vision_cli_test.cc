@@ -17,6 +17,7 @@
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "dataset/dataset.h"
+#include "tests/apps/in_process_cli.h"
 #include "tests/vision/synthetic_dataset.h"
 
 namespace softbench::apps {
@@ -25,31 +26,11 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using vision::testing::EllipseScene;
 
-std::string RunSoftbench(std::vector<std::string> args) {
-  CLI::App app;
-  app.require_subcommand(1);
-  AddVisionCommands(app);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());
-  ::testing::internal::CaptureStdout();
-  try {
-    app.parse(reversed);
-  } catch (...) {
-    std::fflush(stdout);
-    ::testing::internal::GetCapturedStdout();
-    throw;
-  }
-  std::fflush(stdout);
-  return ::testing::internal::GetCapturedStdout();
-}
+// `softbench ARGS` in-process: its stdout; InputError propagates.
+std::string RunSoftbench(const std::vector<std::string>& args) { return RunInProcess(AddVisionCommands, args); }
 
-std::string ErrorOf(std::vector<std::string> args) {
-  try {
-    RunSoftbench(std::move(args));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+// The InputError message of `softbench ARGS`, or "" when it succeeds.
+std::string ErrorOf(const std::vector<std::string>& args) { return InputErrorOf(AddVisionCommands, args); }
 
 TEST(VisionCliTest, TrackWritesATrackCsvWithEveryFrame) {
   const fs::path dir = vision::testing::MakeEllipseDataset("track", 40);
