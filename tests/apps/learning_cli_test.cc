@@ -24,6 +24,7 @@
 #include "learning/model_store.h"
 #include "learning/training_data.h"
 #include "tests/apps/in_process_cli.h"
+#include "tests/common/process_temp_dir.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::apps {
@@ -36,16 +37,8 @@ constexpr int kNodes = 10;
 
 // A per-process folder (other build trees may run the same tests at the same time), removed at exit.
 const fs::path& TestRoot() {
-  struct Root {
-    fs::path path =
-        fs::temp_directory_path() / ("softbench_learning_cli_test_" + std::to_string(getpid()));
-    ~Root() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Root root;
-  return root.path;
+  static const ProcessTempDir root("softbench_learning_cli_test_");
+  return root.path();
 }
 
 // A dataset folder (dataset.json, sensors.csv, track.csv) of a synthetic 8-cycle recording.

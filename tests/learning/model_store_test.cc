@@ -8,13 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/process_temp_dir.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::learning {
@@ -38,16 +37,8 @@ ContourModel SmallModel(int nodes = 6) {
 
 // A per-process folder (other build trees may run the same tests at the same time), removed at exit.
 const fs::path& TestRoot() {
-  struct Root {
-    fs::path path =
-        fs::temp_directory_path() / ("softbench_model_store_test_" + std::to_string(getpid()));
-    ~Root() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Root root;
-  return root.path;
+  static const ProcessTempDir root("softbench_model_store_test_");
+  return root.path();
 }
 
 fs::path TempDir(const std::string& name) {

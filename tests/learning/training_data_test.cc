@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/process_temp_dir.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::learning {
@@ -19,16 +18,8 @@ using ::testing::HasSubstr;
 
 // A per-process folder (other build trees may run the same tests at the same time), removed at exit.
 const fs::path& TestRoot() {
-  struct Root {
-    fs::path path =
-        fs::temp_directory_path() / ("softbench_training_data_test_" + std::to_string(getpid()));
-    ~Root() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Root root;
-  return root.path;
+  static const ProcessTempDir root("softbench_training_data_test_");
+  return root.path();
 }
 
 fs::path WriteDataset(const std::string& name, const testing::SyntheticRecording& r) {
