@@ -45,21 +45,9 @@ const fs::path& TestRoot() {
 fs::path MakeDataset(const std::string& name,
                      const std::function<void(learning::testing::SyntheticRecording*)>& edit = {}) {
   const fs::path dir = TestRoot() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   learning::testing::SyntheticRecording r = learning::testing::MakeRecording(400, 8, kNodes);
   if (edit) edit(&r);
-  dataset::DatasetInfo info;
-  info.scene = "synthetic";
-  info.object = "synthetic_ball";
-  info.fps = 30;
-  info.width = 320;
-  info.height = 240;
-  info.frame_count = static_cast<int>(r.sensors.size());
-  info.intrinsics = {300, 300, 159.5, 119.5};
-  WriteFileAtomically(dir / "dataset.json", dataset::InfoToJson(info));
-  WriteFileAtomically(dir / "sensors.csv", dataset::SensorsToCsv(r.sensors));
-  WriteFileAtomically(dir / "track.csv", dataset::TrackToCsv(r.track));
+  learning::testing::WriteRecordingDataset(dir, r, {300, 300, 159.5, 119.5});
   return dir;
 }
 

@@ -4,10 +4,12 @@
 // the true contour for any input. Deterministic (seeded local generator, no global state).
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "common/atomic_output.h"
 #include "dataset/dataset.h"
 #include "learning/samples.h"
 
@@ -69,6 +71,25 @@ inline SyntheticRecording MakeRecording(int frames, int cycles, int nodes, uint6
     r.track.frames.push_back({dataset::TrackStatus::kFitted, TrueContour(InputsOf(s), nodes)});
   }
   return r;
+}
+
+// Writes `r` as a dataset folder `dir` (made afresh): dataset.json of a 320x240, 30 fps recording of
+// "synthetic_ball" with `intrinsics`, sensors.csv and track.csv.
+inline void WriteRecordingDataset(const std::filesystem::path& dir, const SyntheticRecording& r,
+                                  const dataset::CameraIntrinsics& intrinsics = {}) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  dataset::DatasetInfo info;
+  info.scene = "synthetic";
+  info.object = "synthetic_ball";
+  info.fps = 30;
+  info.width = 320;
+  info.height = 240;
+  info.frame_count = static_cast<int>(r.sensors.size());
+  info.intrinsics = intrinsics;
+  WriteFileAtomically(dir / "dataset.json", dataset::InfoToJson(info));
+  WriteFileAtomically(dir / "sensors.csv", dataset::SensorsToCsv(r.sensors));
+  WriteFileAtomically(dir / "track.csv", dataset::TrackToCsv(r.track));
 }
 
 // Samples with inputs drawn uniformly over the ranges, and their true contours.

@@ -24,18 +24,7 @@ const fs::path& TestRoot() {
 
 fs::path WriteDataset(const std::string& name, const testing::SyntheticRecording& r) {
   const fs::path dir = TestRoot() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  dataset::DatasetInfo info;
-  info.scene = "synthetic";
-  info.object = "synthetic_ball";
-  info.fps = 30;
-  info.width = 320;
-  info.height = 240;
-  info.frame_count = static_cast<int>(r.sensors.size());
-  WriteFileAtomically(dir / "dataset.json", dataset::InfoToJson(info));
-  WriteFileAtomically(dir / "sensors.csv", dataset::SensorsToCsv(r.sensors));
-  WriteFileAtomically(dir / "track.csv", dataset::TrackToCsv(r.track));
+  testing::WriteRecordingDataset(dir, r);
   return dir;
 }
 
