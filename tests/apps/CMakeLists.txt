@@ -8,33 +8,30 @@ softbench_add_test(apps_vision_cli_test
   SOURCES vision_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_vision.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc
     ${SOFTBENCH_SOURCE_DIR}/apps/stop_signal.cc
   LIBS softbench::vision softbench::dataset CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
-# generate and scenes through the real program (exit codes, messages).
+# softbench_add_program_test(NAME SOURCES ... LIBS ...): a test that runs the built `softbench`
+# program (so it is built first), labelled sim (the program simulates).
+function(softbench_add_program_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  softbench_add_test(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS sim)
+  add_dependencies(${name} softbench)
+endfunction()
 if(SOFTBENCH_BUILD_SIM)
-  softbench_add_test(apps_generate_cli_test SOURCES generate_cli_test.cc LIBS softbench::common LABELS sim)
-  add_dependencies(apps_generate_cli_test softbench)
+  # generate and scenes through the real program (exit codes, messages).
+  softbench_add_program_test(apps_generate_cli_test SOURCES generate_cli_test.cc LIBS softbench::common)
   # compare through the real program: generate, track, train a tiny model, then compare (~1 min).
-  softbench_add_test(apps_compare_cli_test SOURCES compare_cli_test.cc
-    LIBS softbench::common softbench::learning nlohmann_json::nlohmann_json LABELS sim)
-  add_dependencies(apps_compare_cli_test softbench)
+  softbench_add_program_test(apps_compare_cli_test SOURCES compare_cli_test.cc
+    LIBS softbench::common softbench::learning nlohmann_json::nlohmann_json)
   # Every row of docs/bad-input.md through the real program (the test reads the table).
-  softbench_add_test(apps_bad_input_cli_test SOURCES bad_input_cli_test.cc
-    LIBS softbench::common softbench::dataset softbench::learning ${OpenCV_LIBS} LABELS sim)
-  add_dependencies(apps_bad_input_cli_test softbench)
-endif()
-# Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
-if(SOFTBENCH_BUILD_SIM)
-  softbench_add_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
-    LIBS softbench::common nlohmann_json::nlohmann_json LABELS sim)
-  add_dependencies(apps_sweep_cli_test softbench)
-  softbench_add_test(apps_fault_cli_test SOURCES fault_cli_test.cc
-    LIBS softbench::common nlohmann_json::nlohmann_json LABELS sim)
-  add_dependencies(apps_fault_cli_test softbench)
-endif()
-# regress through the real program: bad suite/baseline files, determinism, a worsened tracker (~1 min).
-if(SOFTBENCH_BUILD_SIM)
-  softbench_add_test(apps_regress_cli_test SOURCES regress_cli_test.cc
-    LIBS softbench::common nlohmann_json::nlohmann_json LABELS sim)
-  add_dependencies(apps_regress_cli_test softbench)
+  softbench_add_program_test(apps_bad_input_cli_test SOURCES bad_input_cli_test.cc
+    LIBS softbench::common softbench::dataset softbench::learning ${OpenCV_LIBS})
+  # Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
+  softbench_add_program_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json)
+  softbench_add_program_test(apps_fault_cli_test SOURCES fault_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json)
+  # regress through the real program: bad suite/baseline files, determinism, a worsened tracker (~1 min).
+  softbench_add_program_test(apps_regress_cli_test SOURCES regress_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
   add_test(NAME regress_ci
     COMMAND softbench regress ${SOFTBENCH_SOURCE_DIR}/suites/ci.json --quiet
