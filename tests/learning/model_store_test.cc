@@ -48,6 +48,16 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
+// The InputError message of ModelFromJson(text, "m.json", expected_node_count), or "" when it reads.
+std::string ModelErrorOf(const std::string& text, int expected_node_count = -1) {
+  try {
+    ModelFromJson(text, "m.json", expected_node_count);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string ReplaceOnce(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -87,67 +97,36 @@ TEST(ModelStoreTest, RejectsATruncatedFileNamingIt) {
 
 TEST(ModelStoreTest, RejectsAnotherVersion) {
   const std::string text = ReplaceOnce(ModelToJson(SmallModel()), "\"version\": 1", "\"version\": 2");
-  try {
-    ModelFromJson(text, "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: version = 2, expected 1"));
-  }
+  EXPECT_THAT(ModelErrorOf(text), HasSubstr("m.json: version = 2, expected 1"));
 }
 
 TEST(ModelStoreTest, RejectsAnotherFormat) {
   const std::string text = ReplaceOnce(ModelToJson(SmallModel()), "softbench-contour-model", "softbench-dataset");
-  try {
-    ModelFromJson(text, "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: format = 'softbench-dataset', expected 'softbench-contour-model'"));
-  }
+  EXPECT_THAT(ModelErrorOf(text),
+              HasSubstr("m.json: format = 'softbench-dataset', expected 'softbench-contour-model'"));
 }
 
 TEST(ModelStoreTest, RejectsAModelForAnotherNodeCount) {
   const std::string text = ModelToJson(SmallModel());
-  try {
-    ModelFromJson(text, "m.json", 55);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: node_count = 6, expected 55"));
-  }
+  EXPECT_THAT(ModelErrorOf(text, 55), HasSubstr("m.json: node_count = 6, expected 55"));
   // A header whose node count disagrees with the network's outputs.
-  try {
-    ModelFromJson(ReplaceOnce(text, "\"node_count\": 6", "\"node_count\": 7"), "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: network.outputs = 12, expected 14 (2 × node_count)"));
-  }
+  EXPECT_THAT(ModelErrorOf(ReplaceOnce(text, "\"node_count\": 6", "\"node_count\": 7")),
+              HasSubstr("m.json: network.outputs = 12, expected 14 (2 × node_count)"));
 }
 
 TEST(ModelStoreTest, RejectsAWeightArrayOfTheWrongLengthOrAValueThatIsNotHexFloat) {
   ContourModel m = SmallModel();
   nlohmann::json j = nlohmann::json::parse(ModelToJson(m));
   j["network"]["w2"].erase(0);
-  try {
-    ModelFromJson(j.dump(), "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: field 'network.w2' has 143 values, expected 144 (outputs 12 × hidden 12)"));
-  }
+  EXPECT_THAT(ModelErrorOf(j.dump()),
+              HasSubstr("m.json: field 'network.w2' has 143 values, expected 144 (outputs 12 × hidden 12)"));
   j = nlohmann::json::parse(ModelToJson(m));
   j["network"]["b1"][3] = "0x1.zzp+0";
-  try {
-    ModelFromJson(j.dump(), "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: field 'network.b1[3]' = \"0x1.zzp+0\", expected a hex-float number"));
-  }
+  EXPECT_THAT(ModelErrorOf(j.dump()),
+              HasSubstr("m.json: field 'network.b1[3]' = \"0x1.zzp+0\", expected a hex-float number"));
   j = nlohmann::json::parse(ModelToJson(m));
   j.erase("normalization");
-  try {
-    ModelFromJson(j.dump(), "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: missing field 'normalization'"));
-  }
+  EXPECT_THAT(ModelErrorOf(j.dump()), HasSubstr("m.json: missing field 'normalization'"));
 }
 
 TEST(ModelStoreTest, ListsAFolderOneLinePerModelIncludingInvalidOnes) {
