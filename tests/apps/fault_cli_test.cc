@@ -138,7 +138,9 @@ void KillMidRunThenRerun(const std::string& args, const fs::path& output,
         fs::remove(output);
         continue;
       }
-      if (!stopped) EXPECT_EQ(e.signal, signo);
+      if (!stopped) {
+        EXPECT_EQ(e.signal, signo);
+      }
       killed = true;
       break;
     }

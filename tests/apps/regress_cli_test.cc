@@ -92,6 +92,16 @@ TEST_F(RegressBadInputTest, SuiteFileErrorsNameTheFileAndTheField) {
   const fs::path e = Suite("zero_epochs.json", zero_epochs);
   ExpectError(e.string(), e.string() + ": tracker.ng_epochs = 0, expected an integer in [1, 100000]");
 
+  json bad_projection = CiSuite();
+  bad_projection["tracker"] = {{"project_nodes", "yes"}, {"realign", 1}};
+  const fs::path bp = Suite("bad_projection.json", bad_projection);
+  ExpectError(bp.string(), bp.string() + ": tracker.project_nodes = \"yes\", expected on or off");
+
+  json bad_realign = CiSuite();
+  bad_realign["tracker"] = {{"realign", -1}};
+  const fs::path br = Suite("bad_realign.json", bad_realign);
+  ExpectError(br.string(), br.string() + ": tracker.realign = -1, expected a number in [0, 1000]");
+
   json no_tolerance = CiSuite();
   no_tolerance["tolerances"].erase("marker_mean_px");
   const fs::path f = Suite("no_tolerance.json", no_tolerance);
