@@ -259,6 +259,7 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
         seg_.part_starts.size() == 2) {
       first_outline_ = OutlineMatcher(seg_.contour_points, 0, seg_.part_starts[1], seg_.area_px, size_);
       first_rows_ = ng_->nodes();
+      first_arc_scale_ = arc_scale_;
       if (grid_ng_) first_grid_rows_ = grid_ng_->nodes();
     }
   }
@@ -432,6 +433,7 @@ bool ContourTracker::RealignToFirstFrame() {
     return false;
   }
   ng_->set_nodes(first_rows_);
+  arc_scale_ = first_arc_scale_;  // the radius the rows' arc coordinates were fitted at
   if (grid_ng_) grid_ng_->set_nodes(first_grid_rows_);
   thin_nodes_.clear();
   ++times_.realigned;

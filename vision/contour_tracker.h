@@ -158,6 +158,7 @@ class ContourTracker {
   // The first frame's outline and NG rows (contour, grid), for the drift correction (realign_px).
   OutlineMatcher first_outline_;
   PointMatrix first_rows_, first_grid_rows_;
+  double first_arc_scale_ = 1;
   std::vector<Polygon> contours_;
   Polygon empty_;
   cv::Mat gray_, reference_gray_;
