@@ -53,6 +53,9 @@ void TrackerNext(benchmark::State& state, TrackMethod method) {
   const Frames& f = FramesAt(w, h);
   ContourTrackerParams p;
   p.method = method;
+  // Frame a is the first frame: the drift correction would skip the NG fit on every other frame, and
+  // this measures the fit.
+  p.realign_px = 0;
   ContourTracker t(p);
   t.Start(f.a);  // not timed (Chan-Vese from the border is slow)
   bool flip = false;
