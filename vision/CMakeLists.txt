@@ -13,6 +13,7 @@ softbench_library(vision
     metrics.cc
     neural_gas.cc
     node_order.cc
+    node_projection.cc
     outline_match.cc
     overlay.cc
     polygon.cc

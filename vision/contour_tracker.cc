@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "vision/node_projection.h"
 
 namespace softbench::vision {
 namespace {
@@ -31,14 +32,6 @@ constexpr int kMaxRunsPerFrame = 1;
 constexpr double kGridLineWidthPx = 3.0;
 // Grid NG inputs per node and epoch (an even stride of the grid pixels).
 constexpr int kGridSamplesPerNode = 12;
-// Emitted contour nodes move onto the boundary chain only from within this distance (a node farther
-// off, e.g. one the order step parked, is left where it is), px.
-constexpr float kMaxProjectionPx = 4.0f;
-// The boundary chain is the mask's outline to within half a pixel: a node that close is left as the NG
-// put it, a farther one is moved to that distance (no step in the node's path as the distance crosses it).
-constexpr float kProjectionSlackPx = 0.5f;
-// An emitted node moves onto a corner the chord to its id-neighbour cuts by more than this, px.
-constexpr float kCornerPx = 1.0f;
 // Search window: the last object box grown by max(kWindowMarginPx, kWindowMarginFraction * its size).
 constexpr int kWindowMarginPx = 12;
 constexpr double kWindowMarginFraction = 0.25;
@@ -524,127 +517,9 @@ void ContourTracker::CollectNodes() {
 }
 
 void ContourTracker::ProjectNodesOntoContour() {
-  // An NG node is the centroid of the contour points it wins: on a cornered or tightly curved stretch
-  // that centroid lies off the contour, on the stretch's concave side (inside a box's corner, out in a
-  // finger's notch), and the chord between two nodes that straddle a corner cuts it. The emitted nodes
-  // are (1) moved towards their nearest point of the traced boundary chain, to within half a pixel, and
-  // (2) where a chord cuts a corner, the nearer node put on it. Only the emitted nodes (nodes_) move:
-  // the NG keeps its own rows, so the next frame starts from the same centroids as before and no move
-  // can accumulate into drift.
-  const PointMatrix& pts = seg_.contour_points;
-  const std::vector<int>& starts = seg_.part_starts;
-  if (pts.rows() < 2 || starts.size() < 2) return;
-  const int K = contour_nodes_;
-  const int n_pts = static_cast<int>(pts.rows());
-  // Chain points bucketed in cells of kMaxProjectionPx: every point within that distance of a node lies
-  // in the 3 x 3 cells around it.
-  const float x_min = pts.col(0).minCoeff(), y_min = pts.col(1).minCoeff();
-  const int cols = static_cast<int>((pts.col(0).maxCoeff() - x_min) / kMaxProjectionPx) + 1;
-  const int rows = static_cast<int>((pts.col(1).maxCoeff() - y_min) / kMaxProjectionPx) + 1;
-  std::vector<int> head(static_cast<size_t>(cols) * rows, -1), next(n_pts, -1), point_part(n_pts, 0);
-  for (size_t p = 0; p + 1 < starts.size(); ++p)
-    for (int j = starts[p]; j < starts[p + 1]; ++j) point_part[j] = static_cast<int>(p);
-  for (int j = 0; j < n_pts; ++j) {
-    const int c = static_cast<int>((pts(j, 0) - x_min) / kMaxProjectionPx);
-    const int r = static_cast<int>((pts(j, 1) - y_min) / kMaxProjectionPx);
-    int& h = head[static_cast<size_t>(r) * cols + c];
-    next[j] = h;
-    h = j;
-  }
-  std::vector<int> chain_index(K, -1), chain_part(K, -1);
-  for (int i = 0; i < K; ++i) {
-    const float x = nodes_(i, 0), y = nodes_(i, 1);
-    // Nearest chain point (within kMaxProjectionPx), then the nearer of its two chain segments.
-    int best = -1;
-    float best_d = kMaxProjectionPx * kMaxProjectionPx;
-    const int c0 = static_cast<int>(std::floor((x - x_min) / kMaxProjectionPx));
-    const int r0 = static_cast<int>(std::floor((y - y_min) / kMaxProjectionPx));
-    for (int r = std::max(r0 - 1, 0); r <= std::min(r0 + 1, rows - 1); ++r)
-      for (int c = std::max(c0 - 1, 0); c <= std::min(c0 + 1, cols - 1); ++c)
-        for (int j = head[static_cast<size_t>(r) * cols + c]; j >= 0; j = next[j]) {
-          const float dx = pts(j, 0) - x, dy = pts(j, 1) - y;
-          const float d = dx * dx + dy * dy;
-          // Ties go to the lowest index, whatever order the cells are visited in.
-          if (d < best_d || (d == best_d && (best < 0 || j < best))) best_d = d, best = j;
-        }
-    if (best < 0) continue;  // far from every chain: leave it
-    const int part = point_part[best];
-    const int a = starts[part], b = starts[part + 1];
-    chain_index[i] = best;
-    chain_part[i] = part;
-    float qx = pts(best, 0), qy = pts(best, 1);
-    if (b - a >= 3) {
-      for (int nb : {best > a ? best - 1 : b - 1, best + 1 < b ? best + 1 : a}) {
-        const float ax = pts(nb, 0) - pts(best, 0), ay = pts(nb, 1) - pts(best, 1);
-        const float len2 = ax * ax + ay * ay;
-        if (len2 <= 0) continue;
-        const float t = std::clamp(((x - pts(best, 0)) * ax + (y - pts(best, 1)) * ay) / len2, 0.f, 1.f);
-        const float px = pts(best, 0) + t * ax, py = pts(best, 1) + t * ay;
-        const float d = (px - x) * (px - x) + (py - y) * (py - y);
-        if (d < best_d) best_d = d, qx = px, qy = py;
-      }
-    }
-    // Within the chain's own quantisation (half a pixel) a node is already on the contour; only the
-    // excess is removed.
-    const float d = std::sqrt(best_d);
-    if (d <= kProjectionSlackPx) continue;
-    const float u = (d - kProjectionSlackPx) / d;
-    nodes_(i, 0) = x + u * (qx - x);
-    nodes_(i, 1) = y + u * (qy - y);
-  }
-
-  // Corners: between two id-neighbours on one part, the chain may turn a corner that the chord
-  // between them cuts (by up to spacing / 2 sqrt 2 at a right angle). When it cuts by more than
-  // kCornerPx, the one of the two nodes nearer along the chain to the chain's farthest point is emitted
-  // there, if that leaves both of its chords closer to the chain than before: a move along the
-  // contour between its neighbours (the order holds), at most half a node spacing.
-  // Largest distance of the chain between nodes u and v (at chain indices iu, iv of one part) from
-  // the chord u-v, and the step along the chain where it is; {0, -1} when they are not neighbours on
-  // one part.
-  auto deviation = [&](float x0, float y0, int iu, float x1, float y1, int iv, int part) {
-    std::pair<float, int> r{0.f, -1};
-    if (part < 0) return r;
-    const int a = starts[part], n = starts[part + 1] - a;
-    const int ja = iu - a, jb = iv - a;
-    const int fwd = ((jb - ja) % n + n) % n, bwd = n - fwd;
-    const int steps = std::min(fwd, bwd), dir = fwd <= bwd ? 1 : -1;
-    if (steps < 3 || steps > n / 4) return r;
-    const float cx = x1 - x0, cy = y1 - y0, clen = std::hypot(cx, cy);
-    if (clen <= 0) return r;
-    for (int t = 1; t < steps; ++t) {
-      const int j = a + ((ja + dir * t) % n + n) % n;
-      const float dev = std::fabs((pts(j, 0) - x0) * cy - (pts(j, 1) - y0) * cx) / clen;
-      if (dev > r.first) r = {dev, t * dir};
-    }
-    return r;
-  };
-  auto same_part = [&](int u, int v) { return chain_part[u] >= 0 && chain_part[u] == chain_part[v] ? chain_part[u] : -1; };
-  auto dev_between = [&](int u, int v, float ux, float uy, int iu) {
-    return deviation(ux, uy, iu, nodes_(v, 0), nodes_(v, 1), chain_index[v], same_part(u, v)).first;
-  };
-  for (int i = 0; i < K; ++i) {
-    const int k = (i + 1) % K;
-    const int part = same_part(i, k);
-    if (part < 0) continue;
-    const auto [worst, step] = deviation(nodes_(i, 0), nodes_(i, 1), chain_index[i], nodes_(k, 0), nodes_(k, 1),
-                                         chain_index[k], part);
-    if (worst <= kCornerPx) continue;
-    const int a = starts[part], n = starts[part + 1] - a;
-    const int j = a + ((chain_index[i] - a + step) % n + n) % n;
-    const int steps = std::abs(((chain_index[k] - chain_index[i]) % n + n) % n);
-    const int total = std::min(steps, n - steps);
-    const int mover = 2 * std::abs(step) <= total ? i : k;
-    const int fixed = mover == i ? k : i;
-    const int other = mover == i ? (i + K - 1) % K : (k + 1) % K;
-    // Both chords of the mover, before and after.
-    const float before = std::max(worst, dev_between(mover, other, nodes_(mover, 0), nodes_(mover, 1), chain_index[mover]));
-    const float after = std::max(dev_between(mover, fixed, pts(j, 0), pts(j, 1), j),
-                                 dev_between(mover, other, pts(j, 0), pts(j, 1), j));
-    if (after >= before) continue;
-    nodes_(mover, 0) = pts(j, 0);
-    nodes_(mover, 1) = pts(j, 1);
-    chain_index[mover] = j;
-  }
+  PointMatrix contour = nodes_.topRows(contour_nodes_);
+  ProjectNodesOntoChains(seg_.contour_points, seg_.part_starts, &contour);
+  nodes_.topRows(contour_nodes_) = contour;
 }
 
 void ContourTracker::SetContourFromNodes() {

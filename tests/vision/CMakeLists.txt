@@ -8,4 +8,5 @@ softbench_add_test(vision_contour_tracker_test SOURCES contour_tracker_test.cc L
 softbench_add_test(vision_frame_source_test SOURCES frame_source_test.cc LIBS softbench::vision)
 softbench_add_test(vision_node_order_test SOURCES node_order_test.cc LIBS softbench::vision)
 softbench_add_test(vision_outline_match_test SOURCES outline_match_test.cc LIBS softbench::vision)
+softbench_add_test(vision_node_projection_test SOURCES node_projection_test.cc LIBS softbench::vision)
 softbench_add_test(vision_video_decoder_test SOURCES video_decoder_test.cc LIBS softbench::vision)
