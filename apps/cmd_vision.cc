@@ -95,7 +95,8 @@ void RunTrack(const TrackFlags& flags) {
               node_count, contour_node_count, node_count - contour_node_count,
               flags.method.c_str());
   std::printf("object colour O_c: %s\n", vision::ToString(result.color).c_str());
-  std::printf("frames: %ld fitted (%ld of them back in the first frame's outline: nodes realigned), %ld held (no motion), %ld lost\n",
+  std::printf("frames: %ld fitted (%ld of them back in the first frame's outline: nodes realigned), "
+              "%ld held (no motion), %ld lost\n",
               t.fitted, t.realigned, t.held, t.lost);
   const long moved = std::max<long>(1, t.fitted + t.lost - 1);
   std::printf("time: first frame %.2f ms (colour GNG %.2f, contour GNG %.2f); per motion frame: threshold %.3f, "

@@ -294,7 +294,8 @@ Suite LoadSuite(const fs::path& path) {
   if (f.Has("tracker")) {
     const Fields t(f.At("tracker"), file, "tracker");
     t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-                 "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes", "realign", "seed"});
+                 "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes", "realign",
+                 "seed"});
     VisionFlags& v = s.tracker;
     if (t.Has("roi")) v.roi = t.String("roi");
     if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
@@ -317,7 +318,9 @@ Suite LoadSuite(const fs::path& path) {
     }
     if (t.Has("project_nodes")) {
       v.project_nodes = t.String("project_nodes");
-      if (v.project_nodes != "on" && v.project_nodes != "off") t.Fail("project_nodes", t.At("project_nodes"), "on or off");
+      if (v.project_nodes != "on" && v.project_nodes != "off") {
+        t.Fail("project_nodes", t.At("project_nodes"), "on or off");
+      }
     }
     if (t.Has("realign")) v.realign = t.Number("realign", 0, 1e3);
     if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));

@@ -33,7 +33,9 @@ PointMatrix NodesBetweenCorners(const PointMatrix& chain) {
 
 double DistanceToNearestNode(const PointMatrix& nodes, float x, float y) {
   double best = 1e9;
-  for (int k = 0; k < nodes.rows(); ++k) best = std::min(best, std::hypot(double(nodes(k, 0) - x), double(nodes(k, 1) - y)));
+  for (int k = 0; k < nodes.rows(); ++k) {
+    best = std::min(best, std::hypot(double(nodes(k, 0) - x), double(nodes(k, 1) - y)));
+  }
   return best;
 }
 
