@@ -294,7 +294,7 @@ Suite LoadSuite(const fs::path& path) {
   if (f.Has("tracker")) {
     const Fields t(f.At("tracker"), file, "tracker");
     t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-                 "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes", "realign",
+                 "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes", "realign",
                  "seed"});
     VisionFlags& v = s.tracker;
     if (t.Has("roi")) v.roi = t.String("roi");
@@ -308,6 +308,7 @@ Suite LoadSuite(const fs::path& path) {
     if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", 3, 100000));
     if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", 0, 255));
     if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", 1, 99));
+    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", 0, 99));
     if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", 0, 1e3);
     if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", 1, 100000));
     if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", 0, 1);

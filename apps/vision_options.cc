@@ -62,6 +62,7 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   if (f.max_nodes > 0) p.contour_gng.max_nodes = f.max_nodes;
   if (f.motion_threshold >= 0) p.motion_threshold = f.motion_threshold;
   if (f.median > 0) p.segmentation.median_ksize = f.median;
+  if (f.restore >= 0) p.segmentation.restore_px = f.restore;
   if (f.arc_weight >= 0) p.arc_weight = f.arc_weight;
   if (f.ng_epochs >= 0) p.ng.epochs = f.ng_epochs;
   p.keep_order = f.node_order != "off";
@@ -103,6 +104,9 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--motion-threshold", f->motion_threshold,
                   "Grey levels a pixel must change by to count as motion (default 8)");
   cmd->add_option("--median", f->median, "Median filter aperture, odd (default 5)");
+  cmd->add_option("--restore", f->restore,
+                  "After the median, thresholded pixels within this many px of its output come back (the "
+                  "corners it rounds off; default 1; 0 = off)");
   cmd->add_option("--arc-weight", f->arc_weight,
                   "Ordered NG: weight of the arc-length coordinates (default 0.25; 0 = plain 2-D NG)");
   cmd->add_option("--ng-epochs", f->ng_epochs, "Batch neural-gas epochs per tracked frame (default 5)");

@@ -25,6 +25,7 @@ struct VisionFlags {
   int max_nodes = -1;         // contour GNG node budget
   int motion_threshold = -1;  // grey levels
   int median = -1;            // median aperture, odd
+  int restore = -1;           // rings of thresholded pixels restored after the median
   double arc_weight = -1;     // ordered-NG arc weight
   int ng_epochs = -1;         // batch-NG epochs per frame
   double shade_min_value = -1;  // shaded-face V floor (0 = off)

@@ -98,6 +98,7 @@ void ColorSegmentationParams::Validate() const {
     p << "\n  hue_group_width = " << hue_group_width << ", expected in (0, 0.5]";
   if (median_ksize < 1 || median_ksize % 2 == 0)
     p << "\n  median_ksize = " << median_ksize << ", expected an odd number >= 1";
+  if (restore_px < 0) p << "\n  restore_px = " << restore_px << ", expected >= 0";
   if (close_ksize < 0) p << "\n  close_ksize = " << close_ksize << ", expected >= 0";
   if (min_area_px < 1) p << "\n  min_area_px = " << min_area_px << ", expected >= 1";
   if (!(grid_value_ratio > 0 && grid_value_ratio < 1))
@@ -319,6 +320,16 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
   }
   if (params_.median_ksize > 1) {
     cv::medianBlur(median_input, filtered_view, params_.median_ksize);
+    // A k x k median rounds a right-angled corner off (the corner pixel and its two neighbours along
+    // the edges have fewer than half their window inside): a 5 x 5 median cuts a box's corner by
+    // 1.4 px. Thresholded pixels touching the filtered mask come back, restore_px rings of them; a
+    // patch that the median removed and that lies farther from the object stays removed.
+    cv::Mat grown;
+    for (int i = 0; i < params_.restore_px; ++i) {
+      cv::dilate(filtered_view, grown, cv::Mat());
+      cv::bitwise_and(grown, median_input, grown);
+      cv::bitwise_or(filtered_view, grown, filtered_view);
+    }
   } else {
     median_input.copyTo(filtered_view);
   }

@@ -64,6 +64,8 @@ struct ColorSegmentationParams {
   double shade_min_value = 0.1;            // [0, 1)
   double shade_saturation_tolerance = 0.1; // [0, 1]
   int median_ksize = 5;          // median filter aperture, odd, >= 1 (1 = off)
+  int restore_px = 1;            // after the median, thresholded pixels within this many 3x3 steps of
+                                 // its output come back (the corners it rounds off), >= 0 (0 = off)
   int close_ksize = 0;           // morphological closing before the median (bridges grid lines), 0 = off;
                                  // with shaded faces on, it adds only pixels of O_c's hue and saturation
                                  // floor (any V: the dark lines), never neutral background between the

@@ -102,6 +102,11 @@ TEST_F(RegressBadInputTest, SuiteFileErrorsNameTheFileAndTheField) {
   const fs::path br = Suite("bad_realign.json", bad_realign);
   ExpectError(br.string(), br.string() + ": tracker.realign = -1, expected a number in [0, 1000]");
 
+  json bad_restore = CiSuite();
+  bad_restore["tracker"] = {{"restore", -2}};
+  const fs::path bs = Suite("bad_restore.json", bad_restore);
+  ExpectError(bs.string(), bs.string() + ": tracker.restore = -2, expected an integer in [0, 99]");
+
   json no_tolerance = CiSuite();
   no_tolerance["tolerances"].erase("marker_mean_px");
   const fs::path f = Suite("no_tolerance.json", no_tolerance);

@@ -183,6 +183,30 @@ TEST(ColorSegmentationTest, ContourPointsLieOnTheExactContour) {
   }
 }
 
+TEST(ColorSegmentationTest, KeepsABoxsCornersThroughTheMedianButNotASpeckBesideIt) {
+  // A green box on a dark table, and a 2 x 2 px speck of its colour 2 px off its right edge.
+  cv::Mat frame(120, 160, CV_8UC3, cv::Scalar(30, 30, 30));
+  const cv::Rect box(40, 30, 80, 50);
+  frame(box).setTo(cv::Scalar(50, 170, 40));
+  frame(cv::Rect(box.br().x + 2, 50, 2, 2)).setTo(cv::Scalar(50, 170, 40));
+  const ObjectColorModel m = LearnObjectColor(frame, {});
+  cv::Mat exact = cv::Mat::zeros(frame.size(), CV_8UC1);
+  exact(box).setTo(255);
+  for (int restore : {0, 1}) {
+    ColorSegmentationParams p;
+    p.restore_px = restore;
+    ColorSegmenter seg(m.color, p);
+    FrameSegmentation out;
+    seg.Segment(frame, &out);
+    const PixelErrorCounts e = CountPixelErrors(out.mask, exact);
+    SCOPED_TRACE("restore_px " + std::to_string(restore));
+    // The 5 x 5 median takes each corner pixel and its two edge neighbours (fewer than 13 of their 25
+    // window pixels inside), and the speck (4 of 25).
+    EXPECT_EQ(e.background_wrong, 0);
+    EXPECT_EQ(e.object_wrong, restore == 0 ? 4 * 3 : 0);
+  }
+}
+
 TEST(ColorSegmentationTest, GivesEachPartOfASplitObjectItsOwnContourChain) {
   const EllipseScene s;
   cv::Mat frame = testing::RenderFrame(s);
@@ -232,12 +256,14 @@ TEST(ColorSegmentationTest, RejectsBadInputWithMessages) {
               ::testing::ThrowsMessage<InputError>(HasSubstr("expected a non-empty 8-bit 3-channel")));
   ColorSegmentationParams q;
   q.median_ksize = 4;
+  q.restore_px = -1;
   q.tolerance.h = 0.7;
   try {
     q.Validate();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("median_ksize = 4, expected an odd number >= 1"));
+    EXPECT_THAT(e.what(), HasSubstr("restore_px = -1, expected >= 0"));
     EXPECT_THAT(e.what(), HasSubstr("h = 0.7, expected in (0, 0.5]"));
   }
 }
