@@ -100,7 +100,7 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
       ->capture_default_str();
   cmd->add_option("--node-spacing", f->node_spacing, "Contour px per node of the contour GNG (default 5; 0 = "
                                                      "always --max-nodes)");
-  cmd->add_option("--max-nodes", f->max_nodes, "Node budget of the contour GNG (default 100)");
+  cmd->add_option("--max-nodes", f->max_nodes, "Node budget of the contour GNG (default 200)");
   cmd->add_option("--motion-threshold", f->motion_threshold,
                   "Grey levels a pixel must change by to count as motion (default 8)");
   cmd->add_option("--median", f->median, "Median filter aperture, odd (default 5)");

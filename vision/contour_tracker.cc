@@ -42,7 +42,7 @@ std::string SizeText(const cv::Size& s) { return std::to_string(s.width) + "x" +
 
 GrowingNeuralGasParams ContourTrackerParams::DefaultContourGng() {
   GrowingNeuralGasParams p;
-  p.max_nodes = 100;
+  p.max_nodes = 200;
   p.lambda = 50;
   p.epsilon_b = 0.1;
   p.epsilon_n = 0.005;
