@@ -67,6 +67,7 @@ void RunTrack(const TrackFlags& flags) {
   vision::FrameSource source(flags.input);
   const bool is_dataset = source.kind() == vision::InputKind::kDataset;
   ContourTrackerParams params = MakeParams(flags.vision, source.info());
+  WarnAboutIgnoredFlags(flags.vision, params);
   if (flags.method == "chan-vese") params.method = vision::TrackMethod::kChanVese;
   const fs::path out = !flags.out.empty() ? fs::path(flags.out)
                        : is_dataset       ? fs::path(flags.input) / "track.csv"
@@ -142,6 +143,7 @@ void RunEval(const EvalFlags& flags) {
   }
   vision::EvaluationOptions options;
   options.params = MakeParams(flags.vision, info_of_root);
+  WarnAboutIgnoredFlags(flags.vision, options.params);
   options.frames = flags.frames;
   options.contour_nodes = flags.contour_nodes;
   options.chan_vese = !flags.no_chan_vese;

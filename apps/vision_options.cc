@@ -1,6 +1,7 @@
 #include "apps/vision_options.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -39,6 +40,13 @@ cv::Rect ParseRect(const std::string& flag, const std::string& text) {
   const cv::Rect r(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
   if (r.width <= 0 || r.height <= 0) throw InputError(flag + " = '" + text + "': width and height must be > 0");
   return r;
+}
+
+void WarnAboutIgnoredFlags(const VisionFlags& f, const vision::ContourTrackerParams& params) {
+  if (f.close >= 0 && !params.segmentation.detect_grid) {
+    std::fprintf(stderr, "warning: --close %d is ignored: grid points are not tracked (the closing runs only with "
+                 "them; --grid on tracks them)\n", f.close);
+  }
 }
 
 vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optional<dataset::DatasetInfo>& info) {

@@ -46,6 +46,10 @@ cv::Rect ParseRect(const std::string& flag, const std::string& text);
 // malformed flag or invalid parameters.
 vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optional<dataset::DatasetInfo>& info);
 
+// Says on stderr which of the flags the parameters made from them leave without effect (--close
+// where no grid points are tracked), so that a user does not read a run as done with them.
+void WarnAboutIgnoredFlags(const VisionFlags& f, const vision::ContourTrackerParams& params);
+
 // The user's rectangle for the classical HSV baseline: --hsv-rect, else (datasets) a square inside the
 // exact mask of frame 0, standing in for the user's selection. Throws InputError when there is neither.
 cv::Rect HsvRectangle(const VisionFlags& f, const std::filesystem::path& dataset_root, bool is_dataset);

@@ -24,6 +24,7 @@ namespace softbench::apps {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using vision::testing::EllipseScene;
 
 // `softbench ARGS` in-process: its stdout; InputError propagates.
@@ -50,6 +51,16 @@ TEST(VisionCliTest, TrackRunsEveryMethodOnAnImageFolder) {
     RunSoftbench(args);
     EXPECT_EQ(dataset::ReadTrack(out, 10).frames.size(), 10u) << method;
   }
+}
+
+TEST(VisionCliTest, SaysThatCloseIsIgnoredWithoutGridPoints) {
+  const fs::path dir = vision::testing::MakeEllipseDataset("close_ignored", 6);
+  ::testing::internal::CaptureStderr();
+  RunSoftbench({"track", dir.string(), "--close", "5", "--out", (dir / "a.csv").string()});
+  EXPECT_THAT(::testing::internal::GetCapturedStderr(), HasSubstr("warning: --close 5 is ignored: grid points are not tracked"));
+  ::testing::internal::CaptureStderr();
+  RunSoftbench({"track", dir.string(), "--grid", "on", "--close", "5", "--out", (dir / "b.csv").string()});
+  EXPECT_THAT(::testing::internal::GetCapturedStderr(), Not(HasSubstr("--close")));
 }
 
 TEST(VisionCliTest, TrackReadsAVideoFile) {
