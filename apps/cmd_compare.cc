@@ -473,8 +473,18 @@ void RunCompare(const CompareFlags& flags) {
     outside_any += any;
   }
 
-  // 5. Network and baselines, scored against the tracked and the exact contours.
-  const learning::ComparisonResult result = learning::CompareWithBaselines(model, sets.train, raw, tracked, exact);
+  // 5. Network and baselines, scored against the tracked and the exact contours. Grid nodes lie inside
+  // the object, not on its boundary: against the exact boundary only the model nodes paired with
+  // contour nodes are scored.
+  std::vector<int> on_contour;
+  for (int k = 0; k < model.node_count; ++k) {
+    const bool contour_node = resampling.enabled() ? k < resampling.points
+                                                   : contour_nodes < 0 || pairing.node[k] < contour_nodes;
+    if (contour_node) on_contour.push_back(k);
+  }
+  const bool has_grid_nodes = static_cast<int>(on_contour.size()) < model.node_count && !on_contour.empty();
+  const learning::ComparisonResult result = learning::CompareWithBaselines(
+      model, sets.train, raw, tracked, exact, has_grid_nodes ? on_contour : std::vector<int>{});
   std::printf("%d queries (squeezing frames; %d with tracked nodes, %d with an exact contour); node pairing: %s",
               result.queries, result.tracked_references, result.exact_references, pairing.method.c_str());
   if (pairing.method.find("nearest") != std::string::npos) {
@@ -485,45 +495,21 @@ void RunCompare(const CompareFlags& flags) {
   PrintRow("network", result.network);
   PrintRow("nearest_neighbour", result.nearest_neighbour);
   PrintRow("interpolation", result.interpolation);
-  // Grid nodes lie inside the object, not on its boundary: against the exact boundary, score the
-  // model nodes paired with contour nodes alone too.
-  std::vector<int> on_contour;
-  for (int k = 0; k < model.node_count; ++k) {
-    const bool contour_node = resampling.enabled() ? k < resampling.points
-                                                   : contour_nodes < 0 || pairing.node[k] < contour_nodes;
-    if (contour_node) on_contour.push_back(k);
-  }
-  nlohmann::json contour_only;
-  const bool has_grid_nodes = static_cast<int>(on_contour.size()) < model.node_count && !on_contour.empty();
   if (has_grid_nodes) {
-    const std::pair<const char*, const Eigen::MatrixXd*> predictors[] = {
-        {"network", &result.predictions.network},
-        {"nearest_neighbour", &result.predictions.nearest_neighbour},
-        {"interpolation", &result.predictions.interpolation}};
-    std::printf("  contour nodes only (%zu of %d; the rest are grid nodes), exact mean / Hausdorff px:\n",
+    std::printf("  (exact: the %zu contour nodes of the %d; the rest are grid nodes, inside the outline)\n",
                 on_contour.size(), model.node_count);
-    for (const auto& [name, contours] : predictors) {
-      learning::ContourError sum{0, 0};
-      int n = 0;
-      for (int q = 0; q < q_count; ++q) {
-        if (exact[q].empty()) continue;
-        std::vector<Point2> points;
-        for (int k : on_contour) points.push_back({(*contours)(2 * k, q), (*contours)(2 * k + 1, q)});
-        const learning::ContourError e = learning::CompareToPolygon(points, exact[q]);
-        sum.mean_px += e.mean_px, sum.hausdorff_px += e.hausdorff_px, ++n;
-      }
-      if (n) sum.mean_px /= n, sum.hausdorff_px /= n;
-      std::printf("    %-20s %10.3f %10.3f\n", name, sum.mean_px, sum.hausdorff_px);
-      contour_only[name] = {{"mean_px", sum.mean_px}, {"hausdorff_px", sum.hausdorff_px}};
-    }
-    contour_only["nodes"] = on_contour.size();
   }
   // The tracker itself against the exact boundary: what the tracked references are worth.
   learning::ContourError tracker{0, 0};
   int tracker_n = 0;
   for (int q = 0; q < q_count; ++q) {
     if (tracked[q].empty() || exact[q].empty()) continue;
-    const learning::ContourError e = learning::CompareToPolygon(tracked[q], exact[q]);
+    std::vector<Point2> scored = tracked[q];
+    if (has_grid_nodes) {
+      scored.clear();
+      for (int k : on_contour) scored.push_back(tracked[q][k]);
+    }
+    const learning::ContourError e = learning::CompareToPolygon(scored, exact[q]);
     tracker.mean_px += e.mean_px, tracker.hausdorff_px += e.hausdorff_px, ++tracker_n;
   }
   if (tracker_n) tracker.mean_px /= tracker_n, tracker.hausdorff_px /= tracker_n;
@@ -685,7 +671,7 @@ void RunCompare(const CompareFlags& flags) {
     j["trained_peaks_deg"] = trained_peaks;
     j["unseen_peaks_deg"] = unseen;
     j["query_frames"] = query_frames;
-    if (has_grid_nodes) j["exact_contour_nodes_only"] = contour_only;
+    j["exact_nodes"] = on_contour.size();
     j["queries_outside_training_range"] = {{"any", outside_any}};
     for (int i = 0; i < learning::kInputCount; ++i) j["queries_outside_training_range"][learning::kInputNames[i]] = outside[i];
     j["tracked_nodes_vs_exact"] = {{"mean_px", tracker.mean_px}, {"hausdorff_px", tracker.hausdorff_px}};

@@ -18,7 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Scores one predictor's contours against every available reference and averages them.
 PredictorScore Score(const Eigen::MatrixXd& contours, const std::vector<std::vector<Point2>>& tracked,
-                     const std::vector<std::vector<Point2>>& exact) {
+                     const std::vector<std::vector<Point2>>& exact, const std::vector<int>& exact_nodes) {
   PredictorScore score;
   double t_mean = 0, t_h = 0, e_mean = 0, e_h = 0;
   int t_n = 0, e_n = 0;
@@ -32,7 +32,13 @@ PredictorScore Score(const Eigen::MatrixXd& contours, const std::vector<std::vec
       ++t_n;
     }
     if (!exact.empty() && !exact[q].empty()) {
-      e = CompareToPolygon(predicted, exact[q]);
+      if (exact_nodes.empty()) {
+        e = CompareToPolygon(predicted, exact[q]);
+      } else {
+        std::vector<Point2> on_contour;
+        for (int k : exact_nodes) on_contour.push_back(predicted[k]);
+        e = CompareToPolygon(on_contour, exact[q]);
+      }
       e_mean += e.mean_px;
       e_h += e.hausdorff_px;
       ++e_n;
@@ -70,8 +76,15 @@ std::vector<Point2> ContourColumn(const Eigen::MatrixXd& contours, Eigen::Index 
 ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet& training,
                                       const Eigen::MatrixXd& raw_queries,
                                       const std::vector<std::vector<Point2>>& tracked,
-                                      const std::vector<std::vector<Point2>>& exact) {
+                                      const std::vector<std::vector<Point2>>& exact,
+                                      const std::vector<int>& exact_nodes) {
   const auto q_count = static_cast<size_t>(raw_queries.cols());
+  for (int k : exact_nodes) {
+    if (k < 0 || k >= model.node_count) {
+      throw InputError("comparison: exact node " + std::to_string(k) + " is not one of the model's " +
+                       std::to_string(model.node_count) + " nodes");
+    }
+  }
   if (!tracked.empty() && tracked.size() != q_count) {
     throw InputError("comparison: expected " + std::to_string(q_count) + " tracked contours, got " +
                      std::to_string(tracked.size()));
@@ -92,9 +105,9 @@ ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet
   for (const auto& t : tracked) result.tracked_references += t.empty() ? 0 : 1;
   for (const auto& e : exact) result.exact_references += e.empty() ? 0 : 1;
   result.predictions = PredictWithBaselines(model, training, raw_queries);
-  result.network = Score(result.predictions.network, tracked, exact);
-  result.nearest_neighbour = Score(result.predictions.nearest_neighbour, tracked, exact);
-  result.interpolation = Score(result.predictions.interpolation, tracked, exact);
+  result.network = Score(result.predictions.network, tracked, exact, exact_nodes);
+  result.nearest_neighbour = Score(result.predictions.nearest_neighbour, tracked, exact, exact_nodes);
+  result.interpolation = Score(result.predictions.interpolation, tracked, exact, exact_nodes);
   return result;
 }
 

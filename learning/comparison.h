@@ -38,11 +38,14 @@ struct ComparisonResult {
 // Predicts the Q query columns of `raw_queries` (6 × Q) with the model and both baselines (built on
 // `training`, the model's training samples) and scores each against `tracked[q]` (K nodes, or empty:
 // none) and `exact[q]` (a closed polygon, or empty: none). `tracked` and `exact` have Q entries or are
-// empty. Throws InputError on mismatched sizes (naming the query and the counts).
+// empty. `exact_nodes`: the model nodes scored against the exact polygon (those on the contour; a
+// gridded object's grid nodes lie inside it), empty = all. Throws InputError on mismatched sizes
+// (naming the query and the counts) and on a node index outside the model.
 ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet& training,
                                       const Eigen::MatrixXd& raw_queries,
                                       const std::vector<std::vector<dataset::Point2>>& tracked,
-                                      const std::vector<std::vector<dataset::Point2>>& exact);
+                                      const std::vector<std::vector<dataset::Point2>>& exact,
+                                      const std::vector<int>& exact_nodes = {});
 
 // {"queries": Q, "tracked_references": …, "exact_references": …,
 //  "network": {"tracked": {"mean_px", "hausdorff_px"}, "exact": {"mean_px", "hausdorff_px"}},

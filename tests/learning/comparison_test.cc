@@ -50,6 +50,30 @@ TEST(ComparisonTest, NetworkBeatsNearestNeighbourOnUnseenGrasps) {
   EXPECT_GT(j["network_gain_over_nearest_neighbour"]["exact"].get<double>(), 0.3);
 }
 
+TEST(ComparisonTest, ScoresOnlyTheGivenNodesAgainstTheExactPolygon) {
+  // As a gridded object's model: some nodes are not on the contour, so only the others are scored
+  // against the exact boundary; the tracked score keeps every node.
+  const Fixture f;
+  const SampleSet queries = testing::MakeUniformSamples(3, kNodes, 80);
+  std::vector<std::vector<dataset::Point2>> tracked, exact;
+  for (int q = 0; q < queries.size(); ++q) {
+    tracked.push_back(testing::TrueContour(queries.inputs.col(q), kNodes));
+    exact.push_back(testing::TrueContour(queries.inputs.col(q), 200));
+  }
+  const std::vector<int> on_contour = {0, 2, 4, 6, 8, 10, 12, 14};
+  const ComparisonResult all = CompareWithBaselines(f.model, f.training, queries.inputs, tracked, exact);
+  const ComparisonResult some = CompareWithBaselines(f.model, f.training, queries.inputs, tracked, exact, on_contour);
+  EXPECT_EQ(some.network.tracked.mean_px, all.network.tracked.mean_px);
+  for (int q = 0; q < queries.size(); ++q) {
+    const std::vector<dataset::Point2> predicted = ContourColumn(some.predictions.network, q);
+    std::vector<dataset::Point2> scored;
+    for (int k : on_contour) scored.push_back(predicted[k]);
+    EXPECT_EQ(some.network.exact_per_query[q].mean_px, CompareToPolygon(scored, exact[q]).mean_px) << q;
+  }
+  EXPECT_THAT([&] { CompareWithBaselines(f.model, f.training, queries.inputs, tracked, exact, {0, kNodes}); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("exact node 16 is not one of the model's 16 nodes")));
+}
+
 TEST(ComparisonTest, QueriesWithoutAReferenceAreLeftOutAsNull) {
   const Fixture f;
   const SampleSet queries = testing::MakeUniformSamples(2, kNodes, 78);
