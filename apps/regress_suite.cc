@@ -294,8 +294,8 @@ Suite LoadSuite(const fs::path& path) {
   if (f.Has("tracker")) {
     const Fields t(f.At("tracker"), file, "tracker");
     t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-                 "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes", "realign",
-                 "seed"});
+                 "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes",
+                 "realign", "seed"});
     VisionFlags& v = s.tracker;
     if (t.Has("roi")) v.roi = t.String("roi");
     if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");

@@ -57,7 +57,8 @@ TEST(VisionCliTest, SaysThatCloseIsIgnoredWithoutGridPoints) {
   const fs::path dir = vision::testing::MakeEllipseDataset("close_ignored", 6);
   ::testing::internal::CaptureStderr();
   RunSoftbench({"track", dir.string(), "--close", "5", "--out", (dir / "a.csv").string()});
-  EXPECT_THAT(::testing::internal::GetCapturedStderr(), HasSubstr("warning: --close 5 is ignored: grid points are not tracked"));
+  EXPECT_THAT(::testing::internal::GetCapturedStderr(),
+              HasSubstr("warning: --close 5 is ignored: grid points are not tracked"));
   ::testing::internal::CaptureStderr();
   RunSoftbench({"track", dir.string(), "--grid", "on", "--close", "5", "--out", (dir / "b.csv").string()});
   EXPECT_THAT(::testing::internal::GetCapturedStderr(), Not(HasSubstr("--close")));
