@@ -483,8 +483,9 @@ void RunCompare(const CompareFlags& flags) {
     if (contour_node) on_contour.push_back(k);
   }
   const bool has_grid_nodes = static_cast<int>(on_contour.size()) < model.node_count && !on_contour.empty();
-  const learning::ComparisonResult result = learning::CompareWithBaselines(
-      model, sets.train, raw, tracked, exact, has_grid_nodes ? on_contour : std::vector<int>{});
+  const std::vector<int> exact_nodes = has_grid_nodes ? on_contour : std::vector<int>{};  // empty: all
+  const learning::ComparisonResult result =
+      learning::CompareWithBaselines(model, sets.train, raw, tracked, exact, exact_nodes);
   std::printf("%d queries (squeezing frames; %d with tracked nodes, %d with an exact contour); node pairing: %s",
               result.queries, result.tracked_references, result.exact_references, pairing.method.c_str());
   if (pairing.method.find("nearest") != std::string::npos) {
@@ -504,12 +505,8 @@ void RunCompare(const CompareFlags& flags) {
   int tracker_n = 0;
   for (int q = 0; q < q_count; ++q) {
     if (tracked[q].empty() || exact[q].empty()) continue;
-    std::vector<Point2> scored = tracked[q];
-    if (has_grid_nodes) {
-      scored.clear();
-      for (int k : on_contour) scored.push_back(tracked[q][k]);
-    }
-    const learning::ContourError e = learning::CompareToPolygon(scored, exact[q]);
+    const learning::ContourError e =
+        learning::CompareToPolygon(learning::NodesWithIds(tracked[q], exact_nodes), exact[q]);
     tracker.mean_px += e.mean_px, tracker.hausdorff_px += e.hausdorff_px, ++tracker_n;
   }
   if (tracker_n) tracker.mean_px /= tracker_n, tracker.hausdorff_px /= tracker_n;

@@ -32,13 +32,7 @@ PredictorScore Score(const Eigen::MatrixXd& contours, const std::vector<std::vec
       ++t_n;
     }
     if (!exact.empty() && !exact[q].empty()) {
-      if (exact_nodes.empty()) {
-        e = CompareToPolygon(predicted, exact[q]);
-      } else {
-        std::vector<Point2> on_contour;
-        for (int k : exact_nodes) on_contour.push_back(predicted[k]);
-        e = CompareToPolygon(on_contour, exact[q]);
-      }
+      e = CompareToPolygon(NodesWithIds(predicted, exact_nodes), exact[q]);
       e_mean += e.mean_px;
       e_h += e.hausdorff_px;
       ++e_n;
@@ -71,6 +65,14 @@ std::vector<Point2> ContourColumn(const Eigen::MatrixXd& contours, Eigen::Index 
   std::vector<Point2> points(contours.rows() / 2);
   for (size_t k = 0; k < points.size(); ++k) points[k] = {contours(2 * k, c), contours(2 * k + 1, c)};
   return points;
+}
+
+std::vector<Point2> NodesWithIds(const std::vector<Point2>& nodes, const std::vector<int>& ids) {
+  if (ids.empty()) return nodes;
+  std::vector<Point2> picked;
+  picked.reserve(ids.size());
+  for (int k : ids) picked.push_back(nodes[k]);
+  return picked;
 }
 
 ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet& training,

@@ -85,4 +85,8 @@ std::string BetweenForcesToJson(const BetweenForcesCheck& check);  // one JSON o
 // Column `c` of a 2K × Q contour matrix as K points.
 std::vector<dataset::Point2> ContourColumn(const Eigen::MatrixXd& contours, Eigen::Index c);
 
+// The nodes with the given ids, in that order (e.g. a gridded object's contour nodes); empty `ids` =
+// every node.
+std::vector<dataset::Point2> NodesWithIds(const std::vector<dataset::Point2>& nodes, const std::vector<int>& ids);
+
 }  // namespace softbench::learning
