@@ -1,5 +1,7 @@
 // Frames generated per second for each scene at 320x240: physics (and sensors) alone, with the colour
-// frame, and with the colour frame plus ground truth (two segmentation passes, contour, markers).
+// frame, and with the colour frame plus ground truth (one segmentation pass, contour, markers).
+// The render benchmarks also time each stage inside the same frames: added_pct is render (+ truth)
+// over physics, the figure of issue 2's "at most 50 %" goal.
 // Not run by CI.
 //   build/bench/sim_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -23,15 +25,27 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
   options.render = render;
   options.ground_truth = truth;
   int frames = 0;
+  StageTimes total;
   for (auto _ : state) {
     state.PauseTiming();
     Simulator sim(scene, 1, options);  // model compile and settling are not per-frame costs
     FrameRecord rec;
     state.ResumeTiming();
     while (sim.Next(&rec)) ++frames;
+    total.physics_s += sim.stage_times().physics_s;
+    total.render_s += sim.stage_times().render_s;
+    total.truth_s += sim.stage_times().truth_s;
   }
   state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
   state.counters["realtime_x"] = benchmark::Counter(frames / scene.render.fps, benchmark::Counter::kIsRate);
+  // The stages timed inside the same frames: their ratio does not drift with the machine's speed
+  // between benchmarks the way frames_per_s of separate runs can (±15 % here).
+  if (render) {
+    state.counters["physics_ms"] = 1e3 * total.physics_s / frames;
+    state.counters["render_ms"] = 1e3 * total.render_s / frames;
+    state.counters["truth_ms"] = 1e3 * total.truth_s / frames;
+    state.counters["added_pct"] = 100 * (total.render_s + total.truth_s) / total.physics_s;
+  }
 }
 
 void RegisterAll() {

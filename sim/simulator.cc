@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -47,6 +48,21 @@ std::vector<int> SkinSegmentIds(const mjvScene& scene) {
   return ids;
 }
 
+// Adds the time since the last lap to one StageTimes field.
+class StageClock {
+ public:
+  explicit StageClock(StageTimes* times) : times_(times), last_(std::chrono::steady_clock::now()) {}
+  void Lap(double StageTimes::*stage) {
+    const auto now = std::chrono::steady_clock::now();
+    times_->*stage += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  StageTimes* times_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 }  // namespace
 
 struct Simulator::Impl {
@@ -58,6 +74,7 @@ struct Simulator::Impl {
   std::unique_ptr<SensorModel> sensors;
   std::unique_ptr<OffscreenRenderer> renderer;
   SimulatorOptions options;
+  StageTimes stage_times;
   PinholeCamera camera;
   mjvOption show_all;       // everything but composite element geoms (group 3) and sites
   mjvOption hide_hand;      // the same without the hand (group 1): silhouette pass
@@ -261,9 +278,12 @@ bool Simulator::Next(FrameRecord* out) { return Advance(out, true); }
 
 bool Simulator::Replay(FrameRecord* out) { return Advance(out, false); }
 
+const StageTimes& Simulator::stage_times() const { return impl_->stage_times; }
+
 bool Simulator::Advance(FrameRecord* out, bool render) {
   Impl& s = *impl_;
   if (s.next_frame >= scene_.render.frames) return false;
+  StageClock stage_clock(&s.stage_times);
   const int frame = s.next_frame++;
   const double frame_time = frame / scene_.render.fps;
   const double dt = s.m->opt.timestep;
@@ -323,30 +343,28 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
                           std::to_string(c[2]) + " m)");
   }
 
+  stage_clock.Lap(&StageTimes::physics_s);
   if (!s.options.render || !render) return true;
-  // One scene update per frame, drawn up to three times: colour, then the segmentation passes with
-  // the hand (visible mask) and without it (silhouette).
+  // One scene update per frame, drawn twice: the colour frame, then a segmentation pass without the
+  // hand (silhouette). Both keep their depth. The passes rasterise the same geoms at the same pixel
+  // centres (no multisampling), so where the object is nearest both depths are equal; a nearer colour
+  // depth can only come from a hand part, the one thing the second pass leaves out. That gives the
+  // visible mask and the hand's pixels exactly, without a third pass drawing the hand again.
   s.renderer->UpdateScene(s.d, s.camera_id, s.show_all);
-  out->image = s.renderer->Draw(false);
-  if (!s.options.ground_truth) return true;
   cv::Mat depth_m;
-  const cv::Mat seg_ids = OffscreenRenderer::DecodeSegmentIds(s.renderer->Draw(true, nullptr, &depth_m));
-  std::vector<int> hand_ids;
+  out->image = s.renderer->Draw(false, nullptr, s.options.ground_truth ? &depth_m : nullptr);
+  stage_clock.Lap(&StageTimes::render_s);
+  if (!s.options.ground_truth) return true;
   const mjvScene& scn = s.renderer->scene();
   const std::vector<int> skin_ids = SkinSegmentIds(scn);
-  for (int g = 0; g < scn.ngeom; ++g) {
-    const mjvGeom& vg = scn.geoms[g];
-    if (vg.objtype == mjOBJ_GEOM && s.m->geom_group[vg.objid] == kHandGeomGroup) hand_ids.push_back(vg.segid + 1);
-  }
-  out->mask = MaskFromSegmentIds(seg_ids, skin_ids);
-  const cv::Mat hand_mask = MaskFromSegmentIds(seg_ids, hand_ids);
-  {
-    const auto is_hand = [&](const mjvGeom& g) {
-      return g.objtype == mjOBJ_GEOM && s.m->geom_group[g.objid] == kHandGeomGroup;
-    };
-    const cv::Mat sil_ids = OffscreenRenderer::DecodeSegmentIds(s.renderer->Draw(true, is_hand));
-    out->silhouette = MaskFromSegmentIds(sil_ids, skin_ids);
-  }
+  const auto is_hand = [&](const mjvGeom& g) {
+    return g.objtype == mjOBJ_GEOM && s.m->geom_group[g.objid] == kHandGeomGroup;
+  };
+  cv::Mat silhouette_depth_m;
+  const cv::Mat sil_ids = OffscreenRenderer::DecodeSegmentIds(s.renderer->Draw(true, is_hand, &silhouette_depth_m));
+  out->silhouette = MaskFromSegmentIds(sil_ids, skin_ids);
+  const cv::Mat hand_mask = depth_m < silhouette_depth_m;
+  out->mask = out->silhouette & ~hand_mask;
   out->contour = ExtractContour(out->mask);
 
   // A point is hidden when a hand part (finger, knuckle or palm) drawn at its pixel or a direct
@@ -373,6 +391,7 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   depth.clear();
   const std::vector<dataset::Point2> grid = s.ProjectSkinPoints(scn, s.grid_points, &depth);
   for (size_t i = 0; i < grid.size(); ++i) out->grid.push_back({static_cast<int>(i), grid[i], visible(grid[i], depth[i])});
+  stage_clock.Lap(&StageTimes::truth_s);
   return true;
 }
 

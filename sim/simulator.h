@@ -27,7 +27,16 @@ struct FrameRecord {
 
 struct SimulatorOptions {
   bool render = true;        // render frames (false: physics and sensors only, e.g. for benchmarks)
-  bool ground_truth = true;  // segmentation passes, contour, markers (needs render)
+  bool ground_truth = true;  // silhouette pass, masks, contour, markers (needs render)
+};
+
+// Wall-clock time spent per stage over all frames so far, s: stepping, sensors and exact state
+// (physics), the colour frame (render), the segmentation pass, masks, contour and markers (truth).
+// Measured inside the same frames so that their ratios hold even when the machine's speed drifts.
+struct StageTimes {
+  double physics_s = 0;
+  double render_s = 0;
+  double truth_s = 0;
 };
 
 class Simulator {
@@ -55,6 +64,8 @@ class Simulator {
 
   // Width of the object at rest seen from the camera, px (for relative deformation measures).
   double RestWidthPx() const;
+
+  const StageTimes& stage_times() const;
 
  private:
   struct Impl;
