@@ -96,6 +96,15 @@ std::vector<double> DistanceToBoundary(const std::vector<dataset::Point2>& point
   return distances;
 }
 
+bool HiddenBySurfaceInFront(const cv::Mat& depth_m, const dataset::Point2& p, double point_depth_m, double radius_m,
+                            double focal_px) {
+  constexpr double kSubPixelReach_px = 0.75;  // a point lies at most ~0.71 px from its pixel's centre
+  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+  if (x < 0 || y < 0 || x >= depth_m.cols || y >= depth_m.rows) return false;
+  const double margin_m = std::sqrt(2 * radius_m * kSubPixelReach_px * point_depth_m / focal_px);
+  return depth_m.at<float>(y, x) < point_depth_m - margin_m;
+}
+
 std::vector<int> SelectRimPoints(const std::vector<dataset::Point2>& projected, const cv::Mat& silhouette,
                                  int max_markers, double tolerance_px) {
   const cv::Moments mo = cv::moments(silhouette, true);

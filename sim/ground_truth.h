@@ -37,6 +37,15 @@ std::vector<dataset::Point2> ExtractContour(const cv::Mat& mask);
 std::vector<int> SelectRimPoints(const std::vector<dataset::Point2>& projected_candidates,
                                  const cv::Mat& silhouette, int max_markers, double tolerance_px);
 
+// True when the surface drawn at point `p`'s pixel (`depth_m`: each pixel's distance along the
+// optical axis, m) lies nearer the camera than the point (`point_depth_m`) by more than the depth a
+// curved surface of radius `radius_m` can span across the 0.75 px between a point and its pixel's
+// centre, sqrt(2 R s) with s that distance in metres at the point's depth (`focal_px`: the camera's
+// focal length). A point on the limb of a body of that radius is not hidden by the surface just
+// inside it; a point dented in under the bulge above it, or low on a block's side wall, is.
+bool HiddenBySurfaceInFront(const cv::Mat& depth_m, const dataset::Point2& p, double point_depth_m, double radius_m,
+                            double focal_px);
+
 // Distance from each point to the nearest boundary pixel centre of `mask`, px.
 std::vector<double> DistanceToBoundary(const std::vector<dataset::Point2>& points, const cv::Mat& mask);
 

@@ -75,6 +75,7 @@ struct Simulator::Impl {
   std::unique_ptr<OffscreenRenderer> renderer;
   SimulatorOptions options;
   StageTimes stage_times;
+  double object_radius_m = 0;  // the object's largest half extent (HiddenBySurfaceInFront)
   PinholeCamera camera;
   mjvOption show_all;       // everything but composite element geoms (group 3) and sites
   mjvOption hide_hand;      // the same without the hand (group 1): silhouette pass
@@ -237,12 +238,26 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
                                          s.m->cam_fovy[s.camera_id], scene_.render.width, scene_.render.height);
   }
   if (s.options.ground_truth) {
-    // Markers: skin vertices on the rest silhouette, spread evenly around it.
-    const cv::Mat seg = s.renderer->Render(s.d, s.camera_id, s.hide_hand, true);
+    // Markers: skin points on the rest silhouette that the camera sees, spread evenly around it (a
+    // point low on a side wall can project within the tolerance of the rim, under the top face).
+    s.object_radius_m = *std::max_element(scene_.object.size_m.begin(), scene_.object.size_m.end());
+    s.renderer->UpdateScene(s.d, s.camera_id, s.hide_hand);
+    cv::Mat rest_depth_m;
+    const cv::Mat seg = s.renderer->Draw(true, nullptr, &rest_depth_m);
     const cv::Mat silhouette =
         MaskFromSegmentIds(OffscreenRenderer::DecodeSegmentIds(seg), SkinSegmentIds(s.renderer->scene()));
-    const std::vector<SkinPoint> candidates = s.SkinVerticesAndEdgeThirds();
-    const std::vector<dataset::Point2> projected = s.ProjectSkinPoints(s.renderer->scene(), candidates);
+    std::vector<SkinPoint> candidates;
+    std::vector<dataset::Point2> projected;
+    {
+      const std::vector<SkinPoint> all = s.SkinVerticesAndEdgeThirds();
+      std::vector<double> depth;
+      const std::vector<dataset::Point2> all_projected = s.ProjectSkinPoints(s.renderer->scene(), all, &depth);
+      for (size_t i = 0; i < all.size(); ++i) {
+        if (HiddenBySurfaceInFront(rest_depth_m, all_projected[i], depth[i], s.object_radius_m, s.camera.fx)) continue;
+        candidates.push_back(all[i]);
+        projected.push_back(all_projected[i]);
+      }
+    }
     for (int i : SelectRimPoints(projected, silhouette, kMaxMarkers, kRimTolerancePx)) {
       s.rim_points.push_back(candidates[i]);
     }
@@ -369,7 +384,8 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
 
   // A point is hidden when a hand part (finger, knuckle or palm) drawn at its pixel or a direct
   // neighbour lies in front of it: the depth test keeps the palm around and under the object, and a
-  // finger behind it, from hiding rim points they only border.
+  // finger behind it, from hiding rim points they only border. It is also hidden when the object's
+  // own surface lies in front of it (a rim point a fingertip dents in under the bulge above it).
   auto visible = [&](const dataset::Point2& p, double depth) {
     const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
     for (int dy = -1; dy <= 1; ++dy) {
@@ -379,7 +395,7 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
         if (hand_mask.at<unsigned char>(yy, xx) && depth_m.at<float>(yy, xx) < depth - kOccluderMargin_m) return false;
       }
     }
-    return true;
+    return !HiddenBySurfaceInFront(depth_m, p, depth, s.object_radius_m, s.camera.fx);
   };
   out->markers.clear();
   std::vector<double> depth;

@@ -100,6 +100,10 @@ TEST(SimulatorTest, FramesAndTruthAgree) {
   ASSERT_TRUE(sim.Next(&rec));
   EXPECT_FALSE(sim.Next(&rec));
   EXPECT_EQ(rec.frame, 2);
+  // Every stage of the three frames was timed (sim_bench reports their ratios).
+  EXPECT_GT(sim.stage_times().physics_s, 0);
+  EXPECT_GT(sim.stage_times().render_s, 0);
+  EXPECT_GT(sim.stage_times().truth_s, 0);
 }
 
 TEST(SimulatorTest, PedestalIsNeitherObjectNorHand) {
