@@ -11,6 +11,7 @@ namespace softbench {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 class AtomicOutputTest : public ::testing::Test {
  protected:
@@ -51,12 +52,8 @@ TEST_F(AtomicOutputTest, RefusesNonEmptyWithoutForceAndKeepsIt) {
   const fs::path out = root_ / "ds";
   fs::create_directories(out);
   std::ofstream(out / "keep.txt") << "old";
-  try {
-    AtomicOutputDir dir(out, false);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("exists and is not empty (use --force"));
-  }
+  EXPECT_THAT([&] { AtomicOutputDir dir(out, false); },
+              ThrowsMessage<InputError>(HasSubstr("exists and is not empty (use --force")));
   EXPECT_TRUE(fs::exists(out / "keep.txt"));
   AtomicOutputDir forced(out, true);
   forced.Commit();
@@ -64,12 +61,8 @@ TEST_F(AtomicOutputTest, RefusesNonEmptyWithoutForceAndKeepsIt) {
 }
 
 TEST_F(AtomicOutputTest, RefusesMissingParent) {
-  try {
-    AtomicOutputDir dir(root_ / "no" / "such" / "ds", false);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("does not exist"));
-  }
+  EXPECT_THAT([&] { AtomicOutputDir dir(root_ / "no" / "such" / "ds", false); },
+              ThrowsMessage<InputError>(HasSubstr("does not exist")));
 }
 
 TEST_F(AtomicOutputTest, WriteFileAtomicallyReplacesContents) {

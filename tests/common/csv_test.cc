@@ -8,6 +8,7 @@
 namespace softbench {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 TEST(CsvTest, ParsesHeaderAndRows) {
   const CsvTable t = ParseCsv("a,b\n1,2.5\n\n3,-4e-2\n", "t.csv", {"a", "b"});
@@ -17,22 +18,14 @@ TEST(CsvTest, ParsesHeaderAndRows) {
 }
 
 TEST(CsvTest, RejectsNaNNamingLineAndColumn) {
-  try {
-    ParseCsv("a,b\n1,2\n3,nan\n", "s.csv", {"a"});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("s.csv line 3: column b = 'nan'"));
-  }
+  EXPECT_THAT([&] { ParseCsv("a,b\n1,2\n3,nan\n", "s.csv", {"a"}); },
+              ThrowsMessage<InputError>(HasSubstr("s.csv line 3: column b = 'nan'")));
 }
 
 TEST(CsvTest, RejectsMissingColumnAndRaggedRow) {
   EXPECT_THROW(ParseCsv("a\n1\n", "s.csv", {"a", "zz"}), InputError);
-  try {
-    ParseCsv("a,b\n1\n", "s.csv", {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("line 2: expected 2 values, got 1"));
-  }
+  EXPECT_THAT([&] { ParseCsv("a,b\n1\n", "s.csv", {}); },
+              ThrowsMessage<InputError>(HasSubstr("line 2: expected 2 values, got 1")));
 }
 
 TEST(CsvTest, RejectsEmptyAndGarbage) {

@@ -9,7 +9,9 @@
 namespace softbench::dataset {
 namespace {
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 fs::path TempFile(const std::string& name, const std::string& contents) {
   const fs::path p = fs::temp_directory_path() / ("softbench_dataset_test_" + name);
@@ -41,24 +43,16 @@ TEST(DatasetTest, InfoValidationListsEveryProblem) {
   DatasetInfo info = ValidInfo();
   info.fps = 0;
   info.width = -3;
-  try {
-    info.Validate("d/dataset.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("d/dataset.json:"));
-    EXPECT_THAT(e.what(), HasSubstr("fps = 0"));
-    EXPECT_THAT(e.what(), HasSubstr("width = -3"));
-  }
+  EXPECT_THAT([&] { info.Validate("d/dataset.json"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("d/dataset.json:"),
+                                              HasSubstr("fps = 0"),
+                                              HasSubstr("width = -3"))));
 }
 
 TEST(DatasetTest, InfoRejectsOtherVersionAndBadJson) {
   EXPECT_THROW(ReadInfo(TempFile("bad.json", "{\"format\": 1")), InputError);
-  try {
-    ReadInfo(TempFile("v2.json", "{\"format\":\"softbench-dataset\",\"version\":2}"));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("version = 2, expected 1"));
-  }
+  EXPECT_THAT([&] { ReadInfo(TempFile("v2.json", "{\"format\":\"softbench-dataset\",\"version\":2}")); },
+              ThrowsMessage<InputError>(HasSubstr("version = 2, expected 1")));
 }
 
 TEST(DatasetTest, SensorsRoundTripAndCheckFrames) {
@@ -68,12 +62,8 @@ TEST(DatasetTest, SensorsRoundTripAndCheckFrames) {
   s[1].strain_counts = {204, 160, 171};
   const auto back = ReadSensors(TempFile("s.csv", SensorsToCsv(s)), 2);
   EXPECT_DOUBLE_EQ(back[1].strain_counts[2], 171);
-  try {
-    ReadSensors(TempFile("s3.csv", SensorsToCsv(s)), 3);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected 3 rows, got 2"));
-  }
+  EXPECT_THAT([&] { ReadSensors(TempFile("s3.csv", SensorsToCsv(s)), 3); },
+              ThrowsMessage<InputError>(HasSubstr("expected 3 rows, got 2")));
   EXPECT_THROW(ReadSensors(TempFile("gap.csv", "frame,time_s,p1,p2,p3,spread,f1,f2,f3\n1,0,0,0,0,0,0,0,0\n")),
                InputError);
 }
@@ -117,12 +107,8 @@ TEST(DatasetTest, TrackRoundTripsWithLostFrames) {
 }
 
 TEST(DatasetTest, TrackRejectsChangingNodeCountAndNaNOnFittedFrames) {
-  try {
-    ReadTrack(TempFile("t2.csv", "frame,node,x,y\n0,0,1,1\n0,1,2,2\n1,0,1,1\n"));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("frame 1 has 1 nodes, expected 2"));
-  }
+  EXPECT_THAT([&] { ReadTrack(TempFile("t2.csv", "frame,node,x,y\n0,0,1,1\n0,1,2,2\n1,0,1,1\n")); },
+              ThrowsMessage<InputError>(HasSubstr("frame 1 has 1 nodes, expected 2")));
   EXPECT_THROW(ReadTrack(TempFile("t3.csv", "frame,node,x,y,status\n0,0,nan,1,0\n")), InputError);
 }
 

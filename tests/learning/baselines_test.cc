@@ -9,6 +9,7 @@
 namespace softbench::learning {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // A model trained briefly: the baselines do not depend on its quality, only on its ranges.
 struct Fixture {
@@ -53,12 +54,8 @@ TEST(BaselinesTest, InterpolationBlendsTheTwoNearestAlongTheirSegment) {
 
 TEST(BaselinesTest, RejectsATrainingSetOfAnotherNodeCount) {
   const Fixture f;
-  try {
-    PredictWithBaselines(f.model, testing::MakeUniformSamples(4, 3), f.training.inputs.col(0));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("training samples have 3 nodes, the model 5"));
-  }
+  EXPECT_THAT([&] { PredictWithBaselines(f.model, testing::MakeUniformSamples(4, 3), f.training.inputs.col(0)); },
+              ThrowsMessage<InputError>(HasSubstr("training samples have 3 nodes, the model 5")));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 namespace softbench::learning {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr int kNodes = 16;
 
@@ -90,19 +91,14 @@ TEST(ComparisonTest, QueriesWithoutAReferenceAreLeftOutAsNull) {
 TEST(ComparisonTest, RejectsReferencesOfTheWrongCount) {
   const Fixture f;
   const SampleSet queries = testing::MakeUniformSamples(2, kNodes, 79);
-  try {
-    CompareWithBaselines(f.model, f.training, queries.inputs, {{}}, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected 2 tracked contours, got 1"));
-  }
-  try {
-    CompareWithBaselines(f.model, f.training, queries.inputs.col(0),
-                         {testing::TrueContour(queries.inputs.col(0), 5)}, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("query 0 has 5 tracked nodes, expected 16"));
-  }
+  EXPECT_THAT([&] { CompareWithBaselines(f.model, f.training, queries.inputs, {{}}, {}); },
+              ThrowsMessage<InputError>(HasSubstr("expected 2 tracked contours, got 1")));
+  EXPECT_THAT(
+      [&] {
+        CompareWithBaselines(f.model, f.training, queries.inputs.col(0),
+                             {testing::TrueContour(queries.inputs.col(0), 5)}, {});
+      },
+      ThrowsMessage<InputError>(HasSubstr("query 0 has 5 tracked nodes, expected 16")));
 }
 
 // A sample set of `inputs` (6 × S) with their true contours.

@@ -11,6 +11,7 @@ namespace softbench::learning {
 namespace {
 using dataset::Point2;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 const std::vector<Point2> kSquare = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
 
@@ -40,18 +41,10 @@ TEST(ContourMetricsTest, DistanceToPolygonUsesItsEdges) {
 }
 
 TEST(ContourMetricsTest, RejectsContoursOfDifferentSizesOrEmpty) {
-  try {
-    MeanPointError(kSquare, {{0, 0}});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected 4 points, got 1"));
-  }
-  try {
-    HausdorffDistance(kSquare, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("the second point set is empty"));
-  }
+  EXPECT_THAT([&] { MeanPointError(kSquare, {{0, 0}}); },
+              ThrowsMessage<InputError>(HasSubstr("expected 4 points, got 1")));
+  EXPECT_THAT([&] { HausdorffDistance(kSquare, {}); },
+              ThrowsMessage<InputError>(HasSubstr("the second point set is empty")));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 namespace softbench::learning {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr int kNodes = 24;
 
@@ -122,12 +123,9 @@ TEST(ContourModelTest, TrainingRejectsAConstantInputNamingIt) {
   s.inputs.row(4).setConstant(160);
   TrainOptions options;
   options.scg.max_epochs = 1;
-  try {
-    TrainContourModel(s, SampleSet{}, options);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("training inputs: variable f2 is constant (= 160 in all 20 samples)"));
-  }
+  EXPECT_THAT([&] { TrainContourModel(s, SampleSet{}, options); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("training inputs: variable f2 is constant (= 160 in all 20 samples)")));
   options.constant_policy = ConstantVariablePolicy::kMapToHalf;
   const TrainOutcome t = TrainContourModel(s, SampleSet{}, options);
   ASSERT_EQ(t.warnings.size(), 1u);
@@ -137,12 +135,9 @@ TEST(ContourModelTest, TrainingRejectsAConstantInputNamingIt) {
 TEST(ContourModelTest, TrainingRejectsTestSamplesWithAnotherNodeCount) {
   TrainOptions options;
   options.scg.max_epochs = 1;
-  try {
-    TrainContourModel(testing::MakeUniformSamples(20, 4), testing::MakeUniformSamples(5, 3), options);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("test samples: node_count = 3, expected 4"));
-  }
+  EXPECT_THAT(
+      [&] { TrainContourModel(testing::MakeUniformSamples(20, 4), testing::MakeUniformSamples(5, 3), options); },
+      ThrowsMessage<InputError>(HasSubstr("test samples: node_count = 3, expected 4")));
 }
 
 TEST(ContourModelTest, RepeatabilityFloorIsHalfTheSquaredDisagreementOfRepeatedInputs) {

@@ -13,7 +13,9 @@
 namespace softbench::learning {
 namespace {
 using dataset::Point2;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -149,19 +151,11 @@ TEST(ContourResamplingTest, PassesGridNodesThroughAfterTheResampledOnes) {
 TEST(ContourResamplingTest, RejectsBadSettingsAndFramesOfAnotherNodeCount) {
   ContourResampling r = Angle(2, 10, 0, 0);
   r.contour_nodes = 11;
-  try {
-    r.Validate("m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json: resampling: points = 2, expected >= 3"));
-    EXPECT_THAT(e.what(), HasSubstr("contour_nodes = 11, expected 3..10 (input_nodes)"));
-  }
-  try {
-    ResampleContour(Ellipse(0, 0, 5, 5, 9, 0), Angle(8, 10, 0, 0));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("a frame has 9 nodes, expected 10"));
-  }
+  EXPECT_THAT([&] { r.Validate("m.json"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("m.json: resampling: points = 2, expected >= 3"),
+                                              HasSubstr("contour_nodes = 11, expected 3..10 (input_nodes)"))));
+  EXPECT_THAT([&] { ResampleContour(Ellipse(0, 0, 5, 5, 9, 0), Angle(8, 10, 0, 0)); },
+              ThrowsMessage<InputError>(HasSubstr("a frame has 9 nodes, expected 10")));
   EXPECT_EQ(ParseResampleMode("arc"), ResampleMode::kArc);
   EXPECT_THROW(ParseResampleMode("radial"), InputError);
 }
@@ -196,13 +190,9 @@ TEST(ContourResamplingTest, ResamplesSamplesAndTheModelFileKeepsItBitExact) {
   // A resampling that does not give node_count nodes is an error naming both.
   model.resampling = r;
   model.resampling.points = 9;
-  try {
-    model.Validate("m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("resampling gives 9 nodes (9 resampled + 0 passed through), expected "
-                                    "node_count 10"));
-  }
+  EXPECT_THAT([&] { model.Validate("m.json"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("resampling gives 9 nodes (9 resampled + 0 passed through), expected node_count 10")));
 }
 
 }  // namespace

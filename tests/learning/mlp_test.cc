@@ -8,7 +8,9 @@
 
 namespace softbench::learning {
 namespace {
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // Central differences with h = 1e-6 have truncation error O(h²·E''') ≈ 1e-12 and rounding error
 // O(eps·E/h) ≈ 1e-10 relative to |gradient| ~ 1e-2..1: 1e-6 relative leaves a wide margin while still
@@ -80,20 +82,12 @@ TEST(MlpTest, InitialParametersAreSeededAndNguyenWidrowScaled) {
 }
 
 TEST(MlpTest, RejectsBadShapeAndWrongParameterCount) {
-  try {
-    Mlp(MlpShape{6, 0, -1});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("hidden = 0, expected 1..10000"));
-    EXPECT_THAT(e.what(), HasSubstr("outputs = -1, expected >= 1"));
-  }
+  EXPECT_THAT([&] { Mlp(MlpShape{6, 0, -1}); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("hidden = 0, expected 1..10000"),
+                                              HasSubstr("outputs = -1, expected >= 1"))));
   Mlp mlp(MlpShape{6, 2, 2});
-  try {
-    mlp.set_parameters(Eigen::VectorXd::Zero(3));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected 20 values, got 3"));
-  }
+  EXPECT_THAT([&] { mlp.set_parameters(Eigen::VectorXd::Zero(3)); },
+              ThrowsMessage<InputError>(HasSubstr("expected 20 values, got 3")));
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using ::testing::ThrowsMessage;
 
 ContourModel SmallModel(int nodes = 6) {
   const SampleSet all = testing::MakeUniformSamples(80, nodes);
@@ -87,12 +88,8 @@ TEST(ModelStoreTest, RejectsATruncatedFileNamingIt) {
   const std::string text = ModelToJson(SmallModel());
   const fs::path file = TempDir("truncated") / "cut.json";
   WriteFileAtomically(file, text.substr(0, text.size() / 2));
-  try {
-    LoadModel(file);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), StartsWith(file.string() + ": not a complete JSON document (truncated"));
-  }
+  EXPECT_THAT([&] { LoadModel(file); },
+              ThrowsMessage<InputError>(StartsWith(file.string() + ": not a complete JSON document (truncated")));
 }
 
 TEST(ModelStoreTest, RejectsAnotherVersion) {
@@ -142,12 +139,7 @@ TEST(ModelStoreTest, ListsAFolderOneLinePerModelIncludingInvalidOnes) {
   EXPECT_TRUE(list[1].valid);
   EXPECT_THAT(FormatListing(list[1]), StartsWith("b_ball.json  object=round_ball nodes=6 hidden=12 epochs="));
   EXPECT_THAT(FormatListing(list[1]), HasSubstr("dataset=/data/round_ball_320x240"));
-  try {
-    ListModels(dir / "missing");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("missing: not a folder"));
-  }
+  EXPECT_THAT([&] { ListModels(dir / "missing"); }, ThrowsMessage<InputError>(HasSubstr("missing: not a folder")));
 }
 
 TEST(ModelStoreTest, KeepsSkippedCyclesAndReadsOlderFilesWithoutThemAsZero) {
@@ -165,12 +157,8 @@ TEST(ModelStoreTest, KeepsSkippedCyclesAndReadsOlderFilesWithoutThemAsZero) {
   {
     std::ofstream(dir / "bad.json") << ReplaceOnce(text, "\"skip_cycles\": 2", "\"skip_cycles\": -1");
   }
-  try {
-    LoadModel(dir / "bad.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("training.skip_cycles = -1, expected >= 0"));
-  }
+  EXPECT_THAT([&] { LoadModel(dir / "bad.json"); },
+              ThrowsMessage<InputError>(HasSubstr("training.skip_cycles = -1, expected >= 0")));
 }
 
 }  // namespace

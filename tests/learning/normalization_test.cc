@@ -10,7 +10,9 @@
 
 namespace softbench::learning {
 namespace {
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 TEST(NormalizationTest, MapsTheTrainingRangeToZeroOneAndBack) {
   Eigen::MatrixXd data(2, 3);
@@ -27,13 +29,10 @@ TEST(NormalizationTest, MapsTheTrainingRangeToZeroOneAndBack) {
 TEST(NormalizationTest, RejectsAConstantVariableNamingIt) {
   Eigen::MatrixXd data(2, 3);
   data << 1, 2, 3, 171, 171, 171;
-  try {
-    FitNormalization(data, {"p1", "f2"}, "training inputs");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("training inputs: variable f2 is constant (= 171 in all 3 samples)"));
-    EXPECT_THAT(e.what(), HasSubstr("would divide by zero"));
-  }
+  EXPECT_THAT([&] { FitNormalization(data, {"p1", "f2"}, "training inputs"); },
+              ThrowsMessage<InputError>(
+                  AllOf(HasSubstr("training inputs: variable f2 is constant (= 171 in all 3 samples)"),
+                        HasSubstr("would divide by zero"))));
 }
 
 TEST(NormalizationTest, MapsAConstantVariableToHalfWhenAllowedWithAWarning) {
@@ -54,12 +53,8 @@ TEST(NormalizationTest, MapsAConstantVariableToHalfWhenAllowedWithAWarning) {
 TEST(NormalizationTest, RejectsANaNNamingVariableAndSample) {
   Eigen::MatrixXd data(2, 3);
   data << 1, 2, 3, 4, std::numeric_limits<double>::quiet_NaN(), 6;
-  try {
-    FitNormalization(data, {"p1", "f3"}, "training inputs");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("variable f3 has a non-finite value (nan) in sample 1"));
-  }
+  EXPECT_THAT([&] { FitNormalization(data, {"p1", "f3"}, "training inputs"); },
+              ThrowsMessage<InputError>(HasSubstr("variable f3 has a non-finite value (nan) in sample 1")));
 }
 
 TEST(NormalizationTest, ValidateListsEveryBadSpan) {
@@ -67,13 +62,9 @@ TEST(NormalizationTest, ValidateListsEveryBadSpan) {
   z.names = {"a", "b"};
   z.lower = Eigen::Vector2d(0, 0);
   z.span = Eigen::Vector2d(0, -1);
-  try {
-    z.Validate("m.json normalization");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.json normalization: span of a = 0"));
-    EXPECT_THAT(e.what(), HasSubstr("span of b = -1"));
-  }
+  EXPECT_THAT([&] { z.Validate("m.json normalization"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("m.json normalization: span of a = 0"),
+                                              HasSubstr("span of b = -1"))));
 }
 
 }  // namespace

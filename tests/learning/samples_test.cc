@@ -12,6 +12,8 @@
 namespace softbench::learning {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::StrEq;
+using ::testing::ThrowsMessage;
 
 TEST(SamplesTest, PairsFramesAndSkipsLostOnes) {
   testing::SyntheticRecording r = testing::MakeRecording(20, 2, 5);
@@ -31,23 +33,15 @@ TEST(SamplesTest, PairsFramesAndSkipsLostOnes) {
 TEST(SamplesTest, RejectsTrackAndSensorsOfDifferentLengths) {
   testing::SyntheticRecording r = testing::MakeRecording(20, 2, 5);
   r.sensors.pop_back();
-  try {
-    BuildSamples(r.sensors, r.track, "d/sensors.csv", "d/track.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "d/track.csv has 20 frames, d/sensors.csv has 19");
-  }
+  EXPECT_THAT([&] { BuildSamples(r.sensors, r.track, "d/sensors.csv", "d/track.csv"); },
+              ThrowsMessage<InputError>(StrEq("d/track.csv has 20 frames, d/sensors.csv has 19")));
 }
 
 TEST(SamplesTest, RejectsATrackWhoseFramesAreAllLost) {
   testing::SyntheticRecording r = testing::MakeRecording(4, 1, 5);
   for (auto& f : r.track.frames) f = {dataset::TrackStatus::kLost, {}};
-  try {
-    BuildSamples(r.sensors, r.track);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("no usable frame (all 4 frames are lost)"));
-  }
+  EXPECT_THAT([&] { BuildSamples(r.sensors, r.track); },
+              ThrowsMessage<InputError>(HasSubstr("no usable frame (all 4 frames are lost)")));
 }
 
 TEST(SamplesTest, DetectsEverySqueezeCycle) {
@@ -92,12 +86,8 @@ TEST(SamplesTest, CycleSplitKeepsWholeCyclesOut) {
 }
 
 TEST(SamplesTest, CycleSplitNeedsTwoCycles) {
-  try {
-    SplitByCycle(std::vector<int>(50, 0), 0.25, 1);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("found 1 squeeze cycle(s), expected at least 2"));
-  }
+  EXPECT_THAT([&] { SplitByCycle(std::vector<int>(50, 0), 0.25, 1); },
+              ThrowsMessage<InputError>(HasSubstr("found 1 squeeze cycle(s), expected at least 2")));
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 
 namespace softbench::learning {
 namespace {
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // E(w) = ½ (w − w*)ᵀ A (w − w*) with a fixed symmetric positive definite A.
 struct Quadratic {
@@ -137,14 +139,10 @@ TEST(ScgTrainerTest, RejectsOptionsOutsideMollersRanges) {
   options.sigma = 1e-2;
   options.lambda = 0;
   options.max_epochs = -1;
-  try {
-    options.Validate();
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("sigma = 0.01, expected in (0, 1e-4]"));
-    EXPECT_THAT(e.what(), HasSubstr("lambda = 0, expected in (0, 1e-6]"));
-    EXPECT_THAT(e.what(), HasSubstr("max_epochs = -1, expected >= 0"));
-  }
+  EXPECT_THAT([&] { options.Validate(); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("sigma = 0.01, expected in (0, 1e-4]"),
+                                              HasSubstr("lambda = 0, expected in (0, 1e-6]"),
+                                              HasSubstr("max_epochs = -1, expected >= 0"))));
 }
 
 }  // namespace

@@ -14,7 +14,10 @@
 namespace softbench::learning {
 namespace {
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::StrEq;
+using ::testing::ThrowsMessage;
 
 // A per-process folder (other build trees may run the same tests at the same time), removed at exit.
 const fs::path& TestRoot() {
@@ -59,13 +62,9 @@ TEST(TrainingDataTest, RebuildsTheSetsAModelWasTrainedOnAndNoticesAChangedDatase
   EXPECT_EQ(again.train.inputs, sets.train.inputs);
 
   WriteDataset("rebuild", testing::MakeRecording(180, 4, 6));
-  try {
-    LoadTrainTestSetsOf(model, "m.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("model m.json was trained on 150 + 50 samples of"));
-    EXPECT_THAT(e.what(), HasSubstr("the dataset now gives 135 + 45"));
-  }
+  EXPECT_THAT([&] { LoadTrainTestSetsOf(model, "m.json"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("model m.json was trained on 150 + 50 samples of"),
+                                              HasSubstr("the dataset now gives 135 + 45"))));
 }
 
 TEST(TrainingDataTest, ReadsExactMarkersAsAPerfectTrack) {
@@ -85,12 +84,8 @@ TEST(TrainingDataTest, ReadsExactMarkersAsAPerfectTrack) {
   EXPECT_NEAR(sets.all.outputs(2, 5), r.track.frames[sets.all.frames[5]].nodes[1].x, 1e-5);
 
   markers[7].pop_back();
-  try {
-    TrackFromMarkers(markers, "m.csv");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("m.csv: frame 7 has 3 points with other ids than frame 0's 4"));
-  }
+  EXPECT_THAT([&] { TrackFromMarkers(markers, "m.csv"); },
+              ThrowsMessage<InputError>(HasSubstr("m.csv: frame 7 has 3 points with other ids than frame 0's 4")));
 }
 
 TEST(TrainingDataTest, AppendsGridPointsAsExtraNodes) {
@@ -118,12 +113,8 @@ TEST(TrainingDataTest, AppendsGridPointsAsExtraNodes) {
 }
 
 TEST(TrainingDataTest, RejectsAnUnknownSplitMode) {
-  try {
-    ParseSplitMode("frames");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "split = 'frames', expected 'random' or 'cycle'");
-  }
+  EXPECT_THAT([&] { ParseSplitMode("frames"); },
+              ThrowsMessage<InputError>(StrEq("split = 'frames', expected 'random' or 'cycle'")));
 }
 
 TEST(TrainingDataTest, LeavesOutTheFirstSqueezeCyclesAndRebuildsThemFromTheModel) {
@@ -150,12 +141,8 @@ TEST(TrainingDataTest, LeavesOutTheFirstSqueezeCyclesAndRebuildsThemFromTheModel
   model.training.skip_cycles = 1;
   EXPECT_EQ(LoadTrainTestSetsOf(model, "m.json").train.frames, sets.train.frames);
   // Every cycle left out: an error naming the count, not an empty training set.
-  try {
-    LoadTrainTestSets(dir, dir / "track.csv", SplitMode::kRandom, 3, kTestFraction, {}, 99);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("leaving out the first 99 squeeze cycle(s) leaves 0 usable frames"));
-  }
+  EXPECT_THAT([&] { LoadTrainTestSets(dir, dir / "track.csv", SplitMode::kRandom, 3, kTestFraction, {}, 99); },
+              ThrowsMessage<InputError>(HasSubstr("leaving out the first 99 squeeze cycle(s) leaves 0 usable frames")));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 namespace softbench::sim {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // The hand alone, or with a rigid post in front of F3's proximal link to block it.
 ModelPtr HandWorld(bool block_f3) {
@@ -118,21 +119,14 @@ TEST(BarrettHandTest, StrainCountsAreQuantisedClampedAndCalibrated) {
 
 TEST(BarrettHandTest, MissingJointIsAClearError) {
   ModelPtr m = CompileMjcf("empty.xml", "<mujoco/>", {}, "empty");
-  try {
-    BarrettHand hand(m.get(), HandParameters{});
-    FAIL();
-  } catch (const SimulationError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("hand model: missing 'f1_proximal'"));
-  }
+  EXPECT_THAT([&] { BarrettHand hand(m.get(), HandParameters{}); },
+              ThrowsMessage<SimulationError>(HasSubstr("hand model: missing 'f1_proximal'")));
 }
 
 TEST(BarrettHandTest, CompilerErrorsBecomeExceptions) {
-  try {
-    CompileMjcf("bad.xml", "<mujoco><worldbody><geom type=\"sphere\"/></worldbody>", {}, "scene bad");
-    FAIL();
-  } catch (const SimulationError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("scene bad: MuJoCo could not compile the model"));
-  }
+  EXPECT_THAT(
+      [&] { CompileMjcf("bad.xml", "<mujoco><worldbody><geom type=\"sphere\"/></worldbody>", {}, "scene bad"); },
+      ThrowsMessage<SimulationError>(HasSubstr("scene bad: MuJoCo could not compile the model")));
 }
 
 }  // namespace

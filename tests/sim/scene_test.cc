@@ -8,6 +8,7 @@
 namespace softbench::sim {
 namespace {
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 std::string Message(const std::string& json) {
   try {
@@ -122,12 +123,8 @@ TEST(SceneTest, EmptyScriptIsRejected) {
 }
 
 TEST(SceneTest, UnknownSceneListsTheKnownOnes) {
-  try {
-    ResolveScene("square_ball", DefaultScenesDir());
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("scene 'square_ball': unknown scene (known: green_sponge"));
-  }
+  EXPECT_THAT([&] { ResolveScene("square_ball", DefaultScenesDir()); },
+              ThrowsMessage<InputError>(HasSubstr("scene 'square_ball': unknown scene (known: green_sponge")));
 }
 
 TEST(SceneTest, ElementCountsFollowSizeOverSpacing) {

@@ -11,7 +11,9 @@
 namespace softbench::vision {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 using testing::EllipseScene;
 
 // Segments a frame at the colour learnt from it; returns E (eq. 1) against the exact mask.
@@ -258,14 +260,10 @@ TEST(ColorSegmentationTest, RejectsBadInputWithMessages) {
   q.median_ksize = 4;
   q.restore_px = -1;
   q.tolerance.h = 0.7;
-  try {
-    q.Validate();
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("median_ksize = 4, expected an odd number >= 1"));
-    EXPECT_THAT(e.what(), HasSubstr("restore_px = -1, expected >= 0"));
-    EXPECT_THAT(e.what(), HasSubstr("h = 0.7, expected in (0, 0.5]"));
-  }
+  EXPECT_THAT([&] { q.Validate(); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("median_ksize = 4, expected an odd number >= 1"),
+                                              HasSubstr("restore_px = -1, expected >= 0"),
+                                              HasSubstr("h = 0.7, expected in (0, 0.5]"))));
 }
 
 TEST(ColorSegmentationTest, BeatsClassicalHsvUnderShadingAndALightingDrift) {

@@ -10,7 +10,9 @@
 namespace softbench::vision {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 using dataset::TrackStatus;
 using testing::EllipseScene;
 
@@ -249,16 +251,12 @@ TEST(ContourTrackerTest, RejectsInvalidParametersNamingEachField) {
   p.ng.epochs = 0;
   p.segmentation.tolerance.v = 2;
   p.realign_px = -1;
-  try {
-    ContourTracker{p};
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("contour tracker parameters:"));
-    EXPECT_THAT(e.what(), HasSubstr("motion_min_pixels = 0, expected >= 1"));
-    EXPECT_THAT(e.what(), HasSubstr("epochs = 0, expected >= 1"));
-    EXPECT_THAT(e.what(), HasSubstr("v = 2, expected in (0, 1]"));
-    EXPECT_THAT(e.what(), HasSubstr("realign_px = -1, expected >= 0"));
-  }
+  EXPECT_THAT([&] { ContourTracker{p}; },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("contour tracker parameters:"),
+                                              HasSubstr("motion_min_pixels = 0, expected >= 1"),
+                                              HasSubstr("epochs = 0, expected >= 1"),
+                                              HasSubstr("v = 2, expected in (0, 1]"),
+                                              HasSubstr("realign_px = -1, expected >= 0"))));
 }
 
 TEST(ContourTrackerTest, RejectsAFrameOfAnotherSize) {

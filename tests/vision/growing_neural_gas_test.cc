@@ -11,7 +11,9 @@
 namespace softbench::vision {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // Points on a circle of radius r around (cx, cy), evenly spaced.
 PointMatrix Circle(int n, double cx, double cy, double r) {
@@ -104,13 +106,9 @@ TEST(GrowingNeuralGasTest, RejectsInvalidParametersListingEach) {
   GrowingNeuralGasParams p;
   p.max_nodes = 1;
   p.epsilon_b = 2;
-  try {
-    p.Validate();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("max_nodes = 1, expected >= 2"));
-    EXPECT_THAT(e.what(), HasSubstr("epsilon_b = 2, expected in (0, 1]"));
-  }
+  EXPECT_THAT([&] { p.Validate(); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("max_nodes = 1, expected >= 2"),
+                                              HasSubstr("epsilon_b = 2, expected in (0, 1]"))));
 }
 
 TEST(GrowingNeuralGasTest, RejectsTooFewOrNonFiniteSamples) {

@@ -12,7 +12,9 @@
 namespace softbench::vision {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 PointMatrix EllipsePoints(int n, double cx, double cy, double a, double b, double phase = 0) {
   PointMatrix p(n, 2);
@@ -119,13 +121,9 @@ TEST(NeuralGasTest, RejectsInvalidParametersAndDimensionMismatch) {
   NeuralGasParams p;
   p.lambda_final = 5;  // above lambda_initial
   p.epsilon_initial = 0;
-  try {
-    p.Validate();
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("lambda_final = 5, expected in (0, lambda_initial]"));
-    EXPECT_THAT(e.what(), HasSubstr("epsilon_initial = 0, expected in (0, 1]"));
-  }
+  EXPECT_THAT([&] { p.Validate(); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("lambda_final = 5, expected in (0, lambda_initial]"),
+                                              HasSubstr("epsilon_initial = 0, expected in (0, 1]"))));
   NeuralGas ng(EllipsePoints(5, 0, 0, 1, 1), {});
   EXPECT_THAT([&] { ng.Fit(PointMatrix::Zero(10, 3)); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("samples of dimension 3, expected 2")));

@@ -20,7 +20,9 @@ namespace softbench::vision {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 class VideoDecoderTest : public ::testing::Test {
  protected:
@@ -119,13 +121,8 @@ TEST_F(VideoDecoderTest, FramesUpToThePixelCapAreReadLargerOnesRefusedNamingTheF
   }
   // 4104x4096 is 16.8 M pixels, just over 4096x4096 (the width a multiple of 8 for MJPEG).
   const fs::path huge = write_one_frame({4104, 4096});
-  try {
-    VideoDecoder decoder(huge);
-    FAIL() << "a 4104x4096 video was opened";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(huge.string()));
-    EXPECT_THAT(e.what(), HasSubstr("frames of 4104x4096 pixels"));
-  }
+  EXPECT_THAT([&] { VideoDecoder decoder(huge); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(huge.string()), HasSubstr("frames of 4104x4096 pixels"))));
 }
 
 TEST_F(VideoDecoderTest, FileThatIsNoVideoIsRefusedNamingTheFile) {
@@ -133,13 +130,8 @@ TEST_F(VideoDecoderTest, FileThatIsNoVideoIsRefusedNamingTheFile) {
   {
     std::ofstream(text) << "these are not the frames you are looking for\n";
   }
-  try {
-    VideoDecoder decoder(text);
-    FAIL() << "a text file opened as a video";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(text.string()));
-    EXPECT_THAT(e.what(), HasSubstr("cannot open as a video"));
-  }
+  EXPECT_THAT([&] { VideoDecoder decoder(text); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(text.string()), HasSubstr("cannot open as a video"))));
 }
 
 }  // namespace
