@@ -1,5 +1,6 @@
 #pragma once
 namespace softbench {
 // Written into every dataset and model file so results can be traced to the code that made them.
-inline constexpr const char* kSoftwareVersion = "softbench 0.1.0";
+// Raise the minor version whenever generated datasets change (their truth, frames or sensors).
+inline constexpr const char* kSoftwareVersion = "softbench 0.2.0";
 }  // namespace softbench
