@@ -82,12 +82,8 @@ TEST_F(AtomicOutputTest, ResumableStagingIsKeptOnRequestAndFoundAgain) {
     EXPECT_FALSE(dir.found_existing());
     WriteFileAtomically(dir.staging() / "part.txt", "half");
     // A second writer of the same folder is refused while the first holds the lock.
-    try {
-      AtomicOutputDir second(out, false, StagingMode::kResumable);
-      ADD_FAILURE() << "second writer accepted";
-    } catch (const InputError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("another process is writing it"));
-    }
+    EXPECT_THAT([&] { AtomicOutputDir second(out, false, StagingMode::kResumable); },
+                ThrowsMessage<InputError>(HasSubstr("another process is writing it")));
     dir.Keep();
   }
   EXPECT_FALSE(fs::exists(out));

@@ -15,6 +15,7 @@ namespace softbench::sim {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 Scene ShortScene() {
   Scene s = LoadScene(ResolveScene("oval_ball", DefaultScenesDir()));
@@ -78,12 +79,7 @@ TEST(DatasetWriterTest, ReplayThatDoesNotReproduceTheSavedRowsIsRefused) {
   WriteFileAtomically(staging / "sensors.csv", sensors);
   o.stop = nullptr;
   o.resume = true;
-  try {
-    GenerateDataset(scene, o);
-    ADD_FAILURE() << "resumed a diverged run";
-  } catch (const SimulationError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("did not reproduce"));
-  }
+  EXPECT_THAT([&] { GenerateDataset(scene, o); }, ThrowsMessage<SimulationError>(HasSubstr("did not reproduce")));
   EXPECT_FALSE(fs::exists(o.out_dir));
   EXPECT_FALSE(fs::exists(staging)) << "an interrupted run this build cannot continue is removed";
 }

@@ -13,6 +13,7 @@ namespace softbench::sim {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // A file private to the running test: ctest runs this binary's tests in parallel.
 fs::path WriteSweep(const std::string& name, const std::string& json) {
@@ -79,12 +80,9 @@ TEST(SweepTest, ShardsSplitJobsRoundRobin) {
 
 TEST(SweepTest, BadShardsAreOneClearMessage) {
   for (const char* bad : {"3/2", "0/0", "2/2", "-1/3", "a/b", "1", "1/2/3", ""}) {
-    try {
-      ParseShard(bad);
-      ADD_FAILURE() << bad << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(std::string("--shard ") + bad + ": expected")) << bad;
-    }
+    EXPECT_THAT([&] { ParseShard(bad); },
+                ThrowsMessage<InputError>(HasSubstr(std::string("--shard ") + bad + ": expected")))
+        << bad;
   }
 }
 
@@ -120,12 +118,8 @@ TEST(SweepTest, MergeOfAFolderWithoutAPlanIsBadInput) {
   const fs::path dir = fs::temp_directory_path() / "softbench_sweep_test_noplan";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  try {
-    MergeSweep(dir);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("softbench_sweep_test_noplan: no sweep.json"));
-  }
+  EXPECT_THAT([&] { MergeSweep(dir); },
+              ThrowsMessage<InputError>(HasSubstr("softbench_sweep_test_noplan: no sweep.json")));
 }
 
 }  // namespace
