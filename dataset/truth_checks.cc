@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <opencv2/imgcodecs.hpp>
@@ -17,6 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kContactForce_N = 0.05;  // a tip force above this counts as contact
+constexpr size_t kMinLoadingFrames = 5;    // a closing with fewer frames to its peak gives no correlation
 constexpr double kHueTolerance_deg = 20;  // shading changes value and saturation, hardly hue
 
 cv::Mat ReadMask(const fs::path& path) {
@@ -104,6 +106,13 @@ double Percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+double LoadingCorrelation(const std::vector<double>& force, const std::vector<double>& strain) {
+  const size_t peak = std::max_element(force.begin(), force.end()) - force.begin();
+  if (force.empty() || peak + 1 < kMinLoadingFrames) return std::numeric_limits<double>::quiet_NaN();
+  return Spearman(std::vector<double>(force.begin(), force.begin() + peak + 1),
+                  std::vector<double>(strain.begin(), strain.begin() + peak + 1));
+}
+
 TruthReport CheckTruth(const fs::path& root, int stride) {
   const DatasetPaths paths{root};
   const DatasetInfo info = ReadInfo(paths.Info());
@@ -120,11 +129,29 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   const double noise = std::max(1.0, info.calibration.strain_noise_counts);
   for (int f = 0; f < 3; ++f) {
     std::vector<double> force, strain;
+    // One closing alone, up to its peak force: the pooled figure mixes closings of different force
+    // levels and the plateau after breakaway, where the force holds while the contact slides.
+    std::vector<double> run_force, run_strain;
+    r.loading_correlation_min[f] = 1;
+    auto end_run = [&] {
+      const double rho = LoadingCorrelation(run_force, run_strain);
+      if (!std::isnan(rho)) {
+        r.loading_correlation_min[f] = std::min(r.loading_correlation_min[f], rho);
+        ++r.loadings[f];
+      }
+      run_force.clear();
+      run_strain.clear();
+    };
     for (int i = 1; i < r.frames; ++i) {
       const bool closing = sensors[i].finger_counts[f] > sensors[i - 1].finger_counts[f];
-      if (!closing || state[i].contact_force_N[f] <= kContactForce_N) continue;
+      if (!closing || state[i].contact_force_N[f] <= kContactForce_N) {
+        end_run();
+        continue;
+      }
       force.push_back(state[i].contact_force_N[f]);
       strain.push_back(sensors[i].strain_counts[f]);
+      run_force.push_back(force.back());
+      run_strain.push_back(strain.back());
       // A reversal: the tip force rose markedly (10 %) while the strain reading fell beyond noise.
       if (state[i - 1].contact_force_N[f] > kContactForce_N &&
           state[i].contact_force_N[f] > 1.1 * state[i - 1].contact_force_N[f] &&
@@ -132,6 +159,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
         ++r.strain_reversals[f];
       }
     }
+    end_run();
+    if (r.loadings[f] == 0) r.loading_correlation_min[f] = 0;
     r.contact_frames[f] = static_cast<int>(force.size());
     r.strain_force_correlation[f] = Spearman(force, strain);
   }
@@ -241,6 +270,8 @@ std::string TruthReport::ToJson() const {
       {"strain_force_correlation", strain_force_correlation},
       {"strain_reversals", strain_reversals},
       {"contact_frames", contact_frames},
+      {"loading_correlation_min", loading_correlation_min},
+      {"loadings", loadings},
       {"encoder_max_error_counts", encoder_max_error_counts},
       {"breakaway_frames", breakaway_frames},
       {"breakaway_proximal_drift_rad", breakaway_proximal_drift_rad},
@@ -261,6 +292,7 @@ std::string TruthReport::ToText() const {
                 "deformation (silhouette)    max %.1f px = %.1f%% of rest width %.0f px; after release %.1f%%\n"
                 "occlusion by the fingers    max %.1f%% of object pixels (frame %d)\n"
                 "strain vs tip force         Spearman %.3f %.3f %.3f over %d %d %d closing contact frames; reversals %d %d %d\n"
+                "  each closing to its peak  lowest Spearman %.3f %.3f %.3f over %d %d %d closings\n"
                 "encoders (coupled frames)   max error %.1f counts\n"
                 "TorqueSwitch                %d finger-frames broken away; proximal drift %.4f rad, distal gain %.3f rad\n"
                 "mask vs frame colour        %.2f%% of mask pixels agree\n"
@@ -268,7 +300,8 @@ std::string TruthReport::ToText() const {
                 frames, max_deformation_px, 100 * max_deformation_frac, rest_width_px, 100 * final_deformation_frac,
                 100 * max_occlusion_frac, max_occlusion_frame, strain_force_correlation[0], strain_force_correlation[1],
                 strain_force_correlation[2], contact_frames[0], contact_frames[1], contact_frames[2], strain_reversals[0],
-                strain_reversals[1], strain_reversals[2], encoder_max_error_counts, breakaway_frames,
+                strain_reversals[1], strain_reversals[2], loading_correlation_min[0], loading_correlation_min[1],
+                loading_correlation_min[2], loadings[0], loadings[1], loadings[2], encoder_max_error_counts, breakaway_frames,
                 breakaway_proximal_drift_rad, breakaway_distal_gain_rad, 100 * mask_color_agreement, markers,
                 marker_boundary_mean_px, marker_boundary_p95_px, marker_boundary_max_px);
   return b;

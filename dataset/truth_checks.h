@@ -5,6 +5,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace softbench::dataset {
 
@@ -22,6 +23,9 @@ struct TruthReport {
                                                      // but strain fell by more than 4 noise sigma
   std::array<int, 3> contact_frames{};               // closing frames (motor advancing) with tip
                                                      // force > 0.05 N
+  std::array<double, 3> loading_correlation_min{};   // the lowest Spearman of one closing alone,
+                                                     // from first contact to its peak force
+  std::array<int, 3> loadings{};                     // closings with >= 5 such frames (0: min is 0)
   double encoder_max_error_counts = 0;   // |counts − ratio·angle·counts_per_rad| on coupled frames
   int breakaway_frames = 0;              // frames after a TorqueSwitch breakaway
   double breakaway_proximal_drift_rad = 0;  // max proximal change while broken away
@@ -36,6 +40,10 @@ struct TruthReport {
   std::string ToJson() const;
   std::string ToText() const;
 };
+
+// Spearman correlation of strain with force over one closing's frames (in order) from its first to
+// its peak-force frame; NaN when fewer than 5 frames lead to the peak.
+double LoadingCorrelation(const std::vector<double>& force, const std::vector<double>& strain);
 
 // Reads the dataset at `root` (dataset.json, frames, truth/). Throws InputError naming a missing or
 // malformed file. `stride` checks every stride-th frame's images (CSV checks use all frames).

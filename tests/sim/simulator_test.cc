@@ -230,9 +230,9 @@ TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
   EXPECT_GT(r.mask_color_agreement, 0.99);
   EXPECT_LE(r.encoder_max_error_counts, 0.5 + 1e-9);  // rounding only
   EXPECT_GE(r.markers, 12);  // rim markers at 160x120 (more at higher resolution)
-  // At rest every marker lies on the mask boundary (they are chosen there). Squeezed, this tower
-  // leans back (its top edge moves ~6 mm, its glued base stays) and its front face forms the
-  // silhouette, so the top-edge markers end up inside it: not asserted, measured in docs/scenes.md.
+  // At rest every marker lies on the mask boundary (they are chosen there). Squeezed, the rim
+  // markers beside the dents stay on the top face while the side face bulging below them forms the
+  // outline, so they end up inside it: not asserted, measured in docs/scenes.md.
   const dataset::DatasetPaths paths{o.out_dir};
   const auto markers = dataset::ReadLabeledPoints(paths.Markers(), scene.render.frames);
   std::vector<dataset::Point2> rest;
