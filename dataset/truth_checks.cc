@@ -130,7 +130,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   for (int f = 0; f < 3; ++f) {
     std::vector<double> force, strain;
     // One closing alone, up to its peak force: the pooled figure mixes closings of different force
-    // levels and the plateau after breakaway, where the force holds while the contact slides.
+    // levels and the plateau after the peak. A closing is a run of frames whose motor count rises, so
+    // a stall of the count near breakaway splits it (runs under 5 frames to their peak are skipped).
     std::vector<double> run_force, run_strain;
     r.loading_correlation_min[f] = 1;
     auto end_run = [&] {

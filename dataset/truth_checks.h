@@ -25,7 +25,8 @@ struct TruthReport {
                                                      // force > 0.05 N
   std::array<double, 3> loading_correlation_min{};   // the lowest Spearman of one closing alone,
                                                      // from first contact to its peak force
-  std::array<int, 3> loadings{};                     // closings with >= 5 such frames (0: min is 0)
+  std::array<int, 3> loadings{};                     // closings with >= 5 frames up to their peak
+                                                     // (0: the min reads 0, nothing measured)
   double encoder_max_error_counts = 0;   // |counts − ratio·angle·counts_per_rad| on coupled frames
   int breakaway_frames = 0;              // frames after a TorqueSwitch breakaway
   double breakaway_proximal_drift_rad = 0;  // max proximal change while broken away
