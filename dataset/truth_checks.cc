@@ -132,16 +132,16 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
     // One closing alone, up to its peak force: the pooled figure mixes closings of different force
     // levels and the plateau after the peak. A closing is a run of frames whose motor count rises, so
     // a stall of the count near breakaway splits it (runs under 5 frames to their peak are skipped).
-    std::vector<double> run_force, run_strain;
+    size_t run_begin = 0;  // the current closing's first entry in force / strain
     r.loading_correlation_min[f] = 1;
     auto end_run = [&] {
-      const double rho = LoadingCorrelation(run_force, run_strain);
+      const double rho = LoadingCorrelation(std::vector<double>(force.begin() + run_begin, force.end()),
+                                            std::vector<double>(strain.begin() + run_begin, strain.end()));
       if (!std::isnan(rho)) {
         r.loading_correlation_min[f] = std::min(r.loading_correlation_min[f], rho);
         ++r.loadings[f];
       }
-      run_force.clear();
-      run_strain.clear();
+      run_begin = force.size();
     };
     for (int i = 1; i < r.frames; ++i) {
       const bool closing = sensors[i].finger_counts[f] > sensors[i - 1].finger_counts[f];
@@ -151,8 +151,6 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
       }
       force.push_back(state[i].contact_force_N[f]);
       strain.push_back(sensors[i].strain_counts[f]);
-      run_force.push_back(force.back());
-      run_strain.push_back(strain.back());
       // A reversal: the tip force rose markedly (10 %) while the strain reading fell beyond noise.
       if (state[i - 1].contact_force_N[f] > kContactForce_N &&
           state[i].contact_force_N[f] > 1.1 * state[i - 1].contact_force_N[f] &&
@@ -302,7 +300,8 @@ std::string TruthReport::ToText() const {
                 100 * max_occlusion_frac, max_occlusion_frame, strain_force_correlation[0], strain_force_correlation[1],
                 strain_force_correlation[2], contact_frames[0], contact_frames[1], contact_frames[2], strain_reversals[0],
                 strain_reversals[1], strain_reversals[2], loading_correlation_min[0], loading_correlation_min[1],
-                loading_correlation_min[2], loadings[0], loadings[1], loadings[2], encoder_max_error_counts, breakaway_frames,
+                loading_correlation_min[2], loadings[0], loadings[1], loadings[2], encoder_max_error_counts,
+                breakaway_frames,
                 breakaway_proximal_drift_rad, breakaway_distal_gain_rad, 100 * mask_color_agreement, markers,
                 marker_boundary_mean_px, marker_boundary_p95_px, marker_boundary_max_px);
   return b;

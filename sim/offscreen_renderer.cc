@@ -51,11 +51,6 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (gl_->context) OSMesaDestroyContext(gl_->context);
 }
 
-cv::Mat OffscreenRenderer::Render(mjData* data, int camera_id, const mjvOption& option, bool segment) {
-  UpdateScene(data, camera_id, option);
-  return Draw(segment);
-}
-
 void OffscreenRenderer::UpdateScene(mjData* data, int camera_id, const mjvOption& option) {
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;

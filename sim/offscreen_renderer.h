@@ -22,28 +22,24 @@ class OffscreenRenderer {
   int width() const { return width_; }
   int height() const { return height_; }
 
-  // Renders fixed camera `camera_id` with `option` into an 8-bit BGR image (OpenCV order), top row
-  // first. `segment` renders every object in a flat colour encoding its id (mjRND_IDCOLOR) with no
-  // lighting, anti-aliasing or texture: a pixel-exact label image.
-  // Equivalent to UpdateScene followed by Draw.
-  cv::Mat Render(mjData* data, int camera_id, const mjvOption& option, bool segment);
-
   // Builds the abstract scene of fixed camera `camera_id` with `option` (skin vertices included).
   // Several Draw calls can then share it: one update per frame instead of one per pass.
   void UpdateScene(mjData* data, int camera_id, const mjvOption& option);
 
-  // Draws the last updated scene (see Render for `segment`), leaving out the geoms for which `hide`
+  // Draws the last updated scene into an 8-bit BGR image (OpenCV order), top row first. `segment`
+  // renders every object in a flat colour encoding its id (mjRND_IDCOLOR) with no lighting,
+  // anti-aliasing or texture: a pixel-exact label image. Leaves out the geoms for which `hide`
   // returns true (the scene itself is left as it was). `depth_m`, when given, gets each pixel's
   // distance from the camera along its optical axis (CV_32F, top row first; the far plane where
   // nothing was drawn).
   using GeomFilter = std::function<bool(const mjvGeom&)>;
   cv::Mat Draw(bool segment, const GeomFilter& hide = nullptr, cv::Mat* depth_m = nullptr);
 
-  // For an image rendered with segment = true: the segmentation id (objid + 1 of the drawn mjvGeom's
+  // For an image drawn with segment = true: the segmentation id (objid + 1 of the drawn mjvGeom's
   // segid; 0 = nothing) of every pixel.
   static cv::Mat DecodeSegmentIds(const cv::Mat& segment_bgr);
 
-  // The abstract scene of the last UpdateScene or Render (for reading e.g. skin vertex positions).
+  // The abstract scene of the last UpdateScene (for reading e.g. skin vertex positions).
   const mjvScene& scene() const { return scene_; }
 
  private:

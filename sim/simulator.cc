@@ -62,7 +62,9 @@ void RequireDepthComparableScene(const mjModel* m, const std::string& context) {
     }
   }
   for (int t = 0; t < m->ntex; ++t) {
-    if (m->tex_type[t] == mjTEXTURE_SKYBOX) throw SimulationError(context + ": a skybox texture breaks the visible mask");
+    if (m->tex_type[t] == mjTEXTURE_SKYBOX) {
+      throw SimulationError(context + ": a skybox texture breaks the visible mask");
+    }
   }
   for (int k = 0; k < m->nmat; ++k) {
     if (m->mat_reflectance[k] > 0) throw SimulationError(context + ": a reflective material breaks the visible mask");
