@@ -190,6 +190,7 @@ void Scene::Validate(const std::string& source) const {
   need(o.coupling_timeconst_s >= 2 * timestep_s, "object.coupling_timeconst_s", o.coupling_timeconst_s,
        ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
   need(timestep_s >= 0.0005 && timestep_s <= 0.005, "timestep_s", timestep_s, "in [0.0005, 0.005] s");
+  need(solver_iterations >= 10 && solver_iterations <= 200, "solver_iterations", solver_iterations, "in [10, 200]");
   if (problems.empty()) return;
   std::string message = source + ": ";
   for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
@@ -208,6 +209,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
   root.Read("name", s.name);
   root.Read("description", s.description);
   root.Read("timestep_s", s.timestep_s);
+  root.Read("solver_iterations", s.solver_iterations);
   {
     FieldReader o = root.Child("object");
     ObjectSpec& x = s.object;

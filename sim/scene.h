@@ -129,6 +129,9 @@ struct Scene {
   HandSpec hand;
   ScriptSpec script;
   double timestep_s = 0.002;  // physics step
+  // CG solver iterations per physics step. 60 is over-converged for every shipped scene; fewer buy
+  // speed on large composites (docs/scenes.md, long_blue_sponge).
+  int solver_iterations = 60;
 
   // Throws InputError listing every problem, each as "SOURCE: field = value, expected ...".
   void Validate(const std::string& source) const;

@@ -63,6 +63,8 @@ TEST(SceneTest, ImpossibleValuesNameTheField) {
               HasSubstr("object.shape = 'torus', expected ellipsoid, box or cylinder"));
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "render": {"width": 1920}, "script": {"cycles": [{"peak_deg": 20}]}})"),
               HasSubstr("render.width = 1920, expected 16..640"));
+  EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "solver_iterations": 5, "script": {"cycles": [{"peak_deg": 20}]}})"),
+              HasSubstr("solver_iterations = 5, expected in [10, 200]"));
 }
 
 TEST(SceneTest, TimeConstantsBelowTwoTimestepsAreRejected) {

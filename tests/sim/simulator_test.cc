@@ -114,6 +114,7 @@ TEST(SimulatorTest, PedestalIsNeitherObjectNorHand) {
   const std::string mjcf = BuildSceneMjcf(scene, "hand.xml");
   EXPECT_THAT(mjcf, ::testing::HasSubstr("name=\"pedestal_plate\""));
   EXPECT_THAT(mjcf, ::testing::HasSubstr("<connect name=\"glue_"));
+  EXPECT_THAT(mjcf, ::testing::HasSubstr("iterations=\"60\""));  // the scene's solver_iterations default
   Simulator sim(scene, 1);
   FrameRecord rec;
   ASSERT_TRUE(sim.Next(&rec));
