@@ -109,4 +109,24 @@ cv::Mat OffscreenRenderer::DecodeSegmentIds(const cv::Mat& segment_bgr) {
   return ids;
 }
 
+void RequireDepthComparableScene(const mjModel* m, int hand_geom_group, const std::string& context) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] != hand_geom_group) continue;
+    const int mat = m->geom_matid[g];
+    const float alpha = mat >= 0 ? m->mat_rgba[4 * mat + 3] : m->geom_rgba[4 * g + 3];
+    if (alpha < 0.995f) {
+      throw SimulationError(context + ": hand geom " + std::to_string(g) +
+                            " is transparent; the visible mask needs opaque hand geoms");
+    }
+  }
+  for (int t = 0; t < m->ntex; ++t) {
+    if (m->tex_type[t] == mjTEXTURE_SKYBOX) {
+      throw SimulationError(context + ": a skybox texture breaks the visible mask");
+    }
+  }
+  for (int k = 0; k < m->nmat; ++k) {
+    if (m->mat_reflectance[k] > 0) throw SimulationError(context + ": a reflective material breaks the visible mask");
+  }
+}
+
 }  // namespace softbench::sim

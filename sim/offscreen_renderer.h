@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 namespace softbench::sim {
@@ -53,5 +54,11 @@ class OffscreenRenderer {
   mjvCamera camera_;
   std::vector<mjvGeom> saved_geoms_;  // the scene's geoms while a filtered Draw reorders them
 };
+
+// The visible mask compares the colour frame's depth with a segmentation pass's that leaves the hand
+// out (Simulator). That holds only while the colour pass writes depth where a segmentation pass of
+// the same geoms does and nowhere else: opaque geoms in `hand_geom_group` (MuJoCo writes no depth for
+// alpha < 0.995), no skybox, no reflective material. Throws SimulationError naming `context`.
+void RequireDepthComparableScene(const mjModel* model, int hand_geom_group, const std::string& context);
 
 }  // namespace softbench::sim

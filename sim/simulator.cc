@@ -48,29 +48,6 @@ std::vector<int> SkinSegmentIds(const mjvScene& scene) {
   return ids;
 }
 
-// The visible mask compares the colour frame's depth with the silhouette pass's (Advance). That holds
-// only while the colour pass writes depth where the segmentation pass does and nowhere else: opaque
-// hand geoms (MuJoCo writes no depth for alpha < 0.995), no skybox, no reflective material.
-void RequireDepthComparableScene(const mjModel* m, const std::string& context) {
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_group[g] != kHandGeomGroup) continue;
-    const int mat = m->geom_matid[g];
-    const float alpha = mat >= 0 ? m->mat_rgba[4 * mat + 3] : m->geom_rgba[4 * g + 3];
-    if (alpha < 0.995f) {
-      throw SimulationError(context + ": hand geom " + std::to_string(g) +
-                            " is transparent; the visible mask needs opaque hand geoms");
-    }
-  }
-  for (int t = 0; t < m->ntex; ++t) {
-    if (m->tex_type[t] == mjTEXTURE_SKYBOX) {
-      throw SimulationError(context + ": a skybox texture breaks the visible mask");
-    }
-  }
-  for (int k = 0; k < m->nmat; ++k) {
-    if (m->mat_reflectance[k] > 0) throw SimulationError(context + ": a reflective material breaks the visible mask");
-  }
-}
-
 // Adds the time since the last lap to one StageTimes field.
 class StageClock {
  public:
@@ -254,7 +231,7 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
   s.show_all.geomgroup[3] = 0;
   s.hide_hand = s.show_all;
   s.hide_hand.geomgroup[kHandGeomGroup] = 0;
-  RequireDepthComparableScene(s.m, s.context);
+  RequireDepthComparableScene(s.m, kHandGeomGroup, s.context);
 
   if (s.options.render) {
     s.renderer = std::make_unique<OffscreenRenderer>(s.m, scene_.render.width, scene_.render.height);

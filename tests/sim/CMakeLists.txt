@@ -3,6 +3,7 @@ softbench_add_test(sim_interaction_script_test SOURCES interaction_script_test.c
 softbench_add_test(sim_barrett_hand_test SOURCES barrett_hand_test.cc LIBS softbench::sim)
 softbench_add_test(sim_sweep_test SOURCES sweep_test.cc LIBS softbench::sim)
 softbench_add_test(sim_ground_truth_test SOURCES ground_truth_test.cc LIBS softbench::sim)
+softbench_add_test(sim_offscreen_renderer_test SOURCES offscreen_renderer_test.cc LIBS softbench::sim)
 softbench_add_test(sim_simulator_test SOURCES simulator_test.cc LIBS softbench::sim LABELS sim)
 softbench_add_test(sim_dataset_writer_test SOURCES dataset_writer_test.cc LIBS softbench::sim LABELS sim)
 
