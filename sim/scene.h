@@ -129,8 +129,9 @@ struct Scene {
   HandSpec hand;
   ScriptSpec script;
   double timestep_s = 0.002;  // physics step
-  // CG solver iterations per physics step. 60 is over-converged for every shipped scene; fewer buy
-  // speed on large composites (docs/scenes.md, long_blue_sponge).
+  // CG solver iterations per physics step. The solver is most of a large composite's step: on
+  // long_blue_sponge 30 instead of 60 moves the markers by 0.04 px and saves a quarter of the
+  // physics time (docs/scenes.md, Speed).
   int solver_iterations = 60;
 
   // Throws InputError listing every problem, each as "SOURCE: field = value, expected ...".
