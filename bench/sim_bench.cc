@@ -14,7 +14,9 @@
 namespace softbench::sim {
 namespace {
 
-constexpr int kFrames = 60;  // two seconds of a 30 fps camera: one close of the first cycle
+// The default sequence (10 s of a 30 fps camera): every squeeze cycle of the shipped scenes, the
+// deepest included, not only the first close.
+constexpr int kFrames = 300;
 
 void RunScene(benchmark::State& state, const std::string& name, bool render, bool truth) {
   Scene scene = LoadScene(ResolveScene(name, DefaultScenesDir()));
