@@ -72,7 +72,7 @@ TEST(ComparisonTest, ScoresOnlyTheGivenNodesAgainstTheExactPolygon) {
     EXPECT_EQ(some.network.exact_per_query[q].mean_px, CompareToPolygon(scored, exact[q]).mean_px) << q;
   }
   EXPECT_THAT([&] { CompareWithBaselines(f.model, f.training, queries.inputs, tracked, exact, {0, kNodes}); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("exact node 16 is not one of the model's 16 nodes")));
+              ThrowsMessage<InputError>(HasSubstr("exact node 16 is not one of the model's 16 nodes")));
 }
 
 TEST(ComparisonTest, QueriesWithoutAReferenceAreLeftOutAsNull) {

@@ -11,6 +11,7 @@ namespace softbench::vision {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 TEST(ChanVeseTest, ShrinksFromTheBorderOntoADisc) {
   testing::EllipseScene s;
@@ -62,10 +63,10 @@ TEST(ChanVeseTest, RejectsAFrameOfAnotherSize) {
   ChanVeseSegmenter cv(ChanVeseParams{});
   cv.Segment(testing::RenderMask(testing::EllipseScene{}));
   EXPECT_THAT([&] { cv.Segment(cv::Mat::zeros(100, 160, CV_8U)); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("image is 160x100, expected 160x120")));
+              ThrowsMessage<InputError>(HasSubstr("image is 160x100, expected 160x120")));
   ChanVeseParams p;
   p.dt = -1;
-  EXPECT_THAT([&] { ChanVeseSegmenter{p}; }, ::testing::ThrowsMessage<InputError>(HasSubstr("dt = -1, expected > 0")));
+  EXPECT_THAT([&] { ChanVeseSegmenter{p}; }, ThrowsMessage<InputError>(HasSubstr("dt = -1, expected > 0")));
 }
 
 }  // namespace

@@ -235,7 +235,7 @@ TEST(ColorSegmentationTest, GivesEachPartOfASplitObjectItsOwnContourChain) {
 TEST(ColorSegmentationTest, ReportsNoObjectColourOnAUniformFrame) {
   const cv::Mat grey(60, 80, CV_8UC3, cv::Scalar(90, 90, 90));
   EXPECT_THAT([&] { LearnObjectColor(grey, {}); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("first frame: no object colour found")));
+              ThrowsMessage<InputError>(HasSubstr("first frame: no object colour found")));
 }
 
 TEST(ColorSegmentationTest, ReportsAnObjectNotFoundInAFrame) {
@@ -253,9 +253,9 @@ TEST(ColorSegmentationTest, RejectsBadInputWithMessages) {
   ColorSegmentationParams p;
   p.roi = {100, 100, 200, 200};
   EXPECT_THAT([&] { LearnObjectColor(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0)), p); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("is not inside the 160x120 frame")));
+              ThrowsMessage<InputError>(HasSubstr("is not inside the 160x120 frame")));
   EXPECT_THAT([&] { LearnObjectColor(cv::Mat(), {}); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("expected a non-empty 8-bit 3-channel")));
+              ThrowsMessage<InputError>(HasSubstr("expected a non-empty 8-bit 3-channel")));
   ColorSegmentationParams q;
   q.median_ksize = 4;
   q.restore_px = -1;
@@ -314,7 +314,7 @@ TEST(HsvThresholdTest, BaselineUsesTheRectanglesMeanColour) {
 
 TEST(HsvThresholdTest, RejectsARectangleOutsideTheFrame) {
   EXPECT_THAT([&] { MeanColorInRectangle(cv::Mat(120, 160, CV_8UC3), {150, 10, 50, 50}); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("HSV rectangle 150,10 50x50 is not")));
+              ThrowsMessage<InputError>(HasSubstr("HSV rectangle 150,10 50x50 is not")));
 }
 
 }  // namespace

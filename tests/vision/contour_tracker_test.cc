@@ -263,16 +263,16 @@ TEST(ContourTrackerTest, RejectsAFrameOfAnotherSize) {
   ContourTracker t({});
   t.Start(testing::RenderFrame(EllipseScene{}));
   EXPECT_THAT([&] { t.Next(cv::Mat(100, 160, CV_8UC3)); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("frame 1: 160x100 of type 16, expected 160x120")));
+              ThrowsMessage<InputError>(HasSubstr("frame 1: 160x100 of type 16, expected 160x120")));
 }
 
 TEST(ContourTrackerTest, RejectsAFirstFrameWithoutTheObject) {
   ContourTracker t({});
   const cv::Mat blank(120, 160, CV_8UC3, cv::Scalar(30, 30, 30));
-  EXPECT_THAT([&] { t.Start(blank); }, ::testing::ThrowsMessage<InputError>(HasSubstr("no object colour found")));
+  EXPECT_THAT([&] { t.Start(blank); }, ThrowsMessage<InputError>(HasSubstr("no object colour found")));
   const HsvColor green{0.33, 0.9, 0.8};
   EXPECT_THAT([&] { t.Start(blank, &green); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("first frame: no object of colour H 0.330")));
+              ThrowsMessage<InputError>(HasSubstr("first frame: no object of colour H 0.330")));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ namespace softbench::vision {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 fs::path FreshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("softbench_frame_source_" + name + "_" + std::to_string(::getpid()));
@@ -70,7 +71,7 @@ TEST(FrameSourceTest, RejectsAMissingDatasetFrame) {
   FrameSource src(d);
   cv::Mat f;
   ASSERT_TRUE(src.Read(&f));
-  EXPECT_THAT([&] { src.Read(&f); }, ::testing::ThrowsMessage<InputError>(HasSubstr("frame 1 (")));
+  EXPECT_THAT([&] { src.Read(&f); }, ThrowsMessage<InputError>(HasSubstr("frame 1 (")));
 }
 
 TEST(HsvColorTest, HueDistanceAndMeanWrapAroundRed) {
@@ -78,7 +79,7 @@ TEST(HsvColorTest, HueDistanceAndMeanWrapAroundRed) {
   EXPECT_NEAR(HueDistance(0.25, 0.75), 0.5, 1e-12);
   const HsvColor m = MeanHsv({{0.97, 1, 1}, {0.03, 1, 1}});
   EXPECT_LT(HueDistance(m.h, 0.0), 1e-9);  // not 0.5, the naive mean
-  EXPECT_THAT([] { MeanHsv({}); }, ::testing::ThrowsMessage<InputError>(HasSubstr("empty set")));
+  EXPECT_THAT([] { MeanHsv({}); }, ThrowsMessage<InputError>(HasSubstr("empty set")));
 }
 
 }  // namespace

@@ -116,11 +116,11 @@ TEST(GrowingNeuralGasTest, RejectsTooFewOrNonFiniteSamples) {
   PointMatrix one(1, 2);
   one << 1, 2;
   EXPECT_THAT([&] { TrainGrowingNeuralGas(one, p); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("1 samples of dimension 2, expected at least 2")));
+              ThrowsMessage<InputError>(HasSubstr("1 samples of dimension 2, expected at least 2")));
   PointMatrix bad(2, 2);
   bad << 1, 2, NAN, 0;
   EXPECT_THAT([&] { TrainGrowingNeuralGas(bad, p); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("NaN or infinity")));
+              ThrowsMessage<InputError>(HasSubstr("NaN or infinity")));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ namespace softbench::vision {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 Polygon Circle(double cx, double cy, double r, int n = 360) {
   Polygon p;
@@ -35,7 +36,7 @@ TEST(MetricsTest, PixelErrorCountsBothKindsOfMistake) {
 
 TEST(MetricsTest, PixelErrorRejectsMasksOfDifferentSizes) {
   EXPECT_THAT([] { CountPixelErrors(cv::Mat::zeros(10, 10, CV_8U), cv::Mat::zeros(10, 12, CV_8U)); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("result 10x10 and truth 12x10")));
+              ThrowsMessage<InputError>(HasSubstr("result 10x10 and truth 12x10")));
 }
 
 TEST(MetricsTest, HausdorffOfConcentricCirclesIsTheRadiusDifference) {
@@ -99,7 +100,7 @@ TEST(MetricsTest, HausdorffOfUnionsUsesTheNearestPart) {
   // A part left out: its whole boundary is at least 30 px from the other.
   EXPECT_GT(Hausdorff({tracked[0]}, exact), 29.0);
   EXPECT_THAT([&] { Hausdorff(std::vector<Polygon>{Polygon{}}, exact); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("empty contour")));
+              ThrowsMessage<InputError>(HasSubstr("empty contour")));
 }
 
 TEST(MetricsTest, GroupsNodesByNearestPartAndCountsSwapsPerPart) {

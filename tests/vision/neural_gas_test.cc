@@ -126,10 +126,10 @@ TEST(NeuralGasTest, RejectsInvalidParametersAndDimensionMismatch) {
                                               HasSubstr("epsilon_initial = 0, expected in (0, 1]"))));
   NeuralGas ng(EllipsePoints(5, 0, 0, 1, 1), {});
   EXPECT_THAT([&] { ng.Fit(PointMatrix::Zero(10, 3)); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("samples of dimension 3, expected 2")));
-  EXPECT_THAT([&] { ng.Fit(PointMatrix(0, 2)); }, ::testing::ThrowsMessage<InputError>(HasSubstr("no input samples")));
+              ThrowsMessage<InputError>(HasSubstr("samples of dimension 3, expected 2")));
+  EXPECT_THAT([&] { ng.Fit(PointMatrix(0, 2)); }, ThrowsMessage<InputError>(HasSubstr("no input samples")));
   EXPECT_THAT([&] { NeuralGas(PointMatrix(0, 2), {}); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("expected at least 1 node")));
+              ThrowsMessage<InputError>(HasSubstr("expected at least 1 node")));
 }
 
 }  // namespace
