@@ -287,7 +287,10 @@ NodeOrderResult EnforceNodeOrder(const PointMatrix& points, const std::vector<in
     }
     std::vector<std::vector<double>> pre(m, std::vector<double>(K + 1));
     std::vector<std::vector<double>> best(m, std::vector<double>(K + 1));
-    std::vector<std::vector<int>> from(m, std::vector<int>(K + 1));
+    // Rows sized one by one: copying one std::vector<int>(K + 1) into m rows trips GCC 12's
+    // -Wfree-nonheap-object false positive here.
+    std::vector<std::vector<int>> from(m);
+    for (std::vector<int>& row : from) row.assign(K + 1, 0);
     double best_score = kNone;
     int best_c0 = 0;
     std::vector<int> best_perm = perm, best_cuts;
