@@ -445,13 +445,7 @@ void ContourTracker::ArcCoordinates(const PointMatrix& points, const std::vector
   // arc and image distances compare. The nodes' arc coordinates are re-scaled to it.
   const int n = static_cast<int>(points.rows());
   double length = 0;
-  for (size_t p = 0; p + 1 < part_starts.size(); ++p) {
-    const int a = part_starts[p], b = part_starts[p + 1];
-    for (int i = a; i < b; ++i) {
-      const int j = i + 1 < b ? i + 1 : a;
-      length += std::hypot(points(j, 0) - points(i, 0), points(j, 1) - points(i, 1));
-    }
-  }
+  for (size_t p = 0; p + 1 < part_starts.size(); ++p) length += ClosedChainLength(points, part_starts[p], part_starts[p + 1]);
   const double scale = params_.arc_weight * length / (2 * M_PI);
   PointMatrix w = ng_->nodes();
   if (arc_scale_ > 0 && scale > 0) w.rightCols(2) *= static_cast<float>(scale / arc_scale_);

@@ -9,6 +9,15 @@
 
 namespace softbench::vision {
 
+double ClosedChainLength(const PointMatrix& points, int begin, int end) {
+  double length = 0;
+  for (int i = begin; i < end; ++i) {
+    const int j = i + 1 < end ? i + 1 : begin;
+    length += std::hypot(points(j, 0) - points(i, 0), points(j, 1) - points(i, 1));
+  }
+  return length;
+}
+
 OutlineMatcher::OutlineMatcher(const PointMatrix& points, int begin, int end, int area_px, cv::Size size)
     : area_px_(area_px) {
   if (end - begin < 3 || size.area() <= 0) return;
@@ -16,9 +25,8 @@ OutlineMatcher::OutlineMatcher(const PointMatrix& points, int begin, int end, in
   chain.reserve(end - begin);
   for (int i = begin; i < end; ++i) {
     chain.emplace_back(static_cast<int>(std::lround(points(i, 0))), static_cast<int>(std::lround(points(i, 1))));
-    const int j = i + 1 < end ? i + 1 : begin;
-    length_px_ += std::hypot(points(j, 0) - points(i, 0), points(j, 1) - points(i, 1));
   }
+  length_px_ = ClosedChainLength(points, begin, end);
   // Outline pixels 0, the rest 255: the distance transform gives each pixel's distance to the outline.
   cv::Mat outline(size, CV_8U, cv::Scalar(255));
   cv::polylines(outline, std::vector<std::vector<cv::Point>>{chain}, true, cv::Scalar(0));

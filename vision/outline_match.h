@@ -11,6 +11,9 @@
 
 namespace softbench::vision {
 
+// Length (px) of the closed chain of rows begin .. end - 1 of `points` (the last row joins the first).
+double ClosedChainLength(const PointMatrix& points, int begin, int end);
+
 class OutlineMatcher {
  public:
   OutlineMatcher() = default;

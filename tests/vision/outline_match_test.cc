@@ -28,6 +28,14 @@ OutlineMatcher MatcherOf(const EllipseScene& s) {
   return OutlineMatcher(ref, 0, static_cast<int>(ref.rows()), Area(s), s.size);
 }
 
+TEST(ClosedChainLengthTest, IncludesTheClosingEdgeAndOnlyTheRowsAsked) {
+  PointMatrix square(6, 2);
+  square << 99, 99, 0, 0, 10, 0, 10, 10, 0, 10, 99, 99;  // rows 1..4: a 10 px square
+  EXPECT_DOUBLE_EQ(ClosedChainLength(square, 1, 5), 40.0);
+  EXPECT_DOUBLE_EQ(ClosedChainLength(square, 1, 2), 0.0);  // one point: no length
+  EXPECT_DOUBLE_EQ(ClosedChainLength(square, 3, 3), 0.0);  // no rows
+}
+
 TEST(OutlineMatcherTest, AnOutlineMatchesItself) {
   const EllipseScene s;
   const PointMatrix chain = Outline(s);
