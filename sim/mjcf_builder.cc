@@ -106,7 +106,8 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
   std::ostringstream x;
   x << "<mujoco model=\"" << s.name << "\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
-    << "  <option timestep=\"" << V(s.timestep_s) << "\" solver=\"CG\" iterations=\"" << s.solver_iterations << "\" tolerance=\"1e-8\""
+    << "  <option timestep=\"" << V(s.timestep_s) << "\" solver=\"CG\""
+    << " iterations=\"" << s.solver_iterations << "\" tolerance=\"1e-8\""
     << " cone=\"pyramidal\" noslip_iterations=\"0\"/>\n"
     << "  <size njmax=\"" << njmax << "\" nconmax=\"" << nconmax << "\" nstack=\"3000000\"/>\n"
     << "  <visual>\n"

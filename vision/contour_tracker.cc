@@ -445,7 +445,9 @@ void ContourTracker::ArcCoordinates(const PointMatrix& points, const std::vector
   // arc and image distances compare. The nodes' arc coordinates are re-scaled to it.
   const int n = static_cast<int>(points.rows());
   double length = 0;
-  for (size_t p = 0; p + 1 < part_starts.size(); ++p) length += ClosedChainLength(points, part_starts[p], part_starts[p + 1]);
+  for (size_t p = 0; p + 1 < part_starts.size(); ++p) {
+    length += ClosedChainLength(points, part_starts[p], part_starts[p + 1]);
+  }
   const double scale = params_.arc_weight * length / (2 * M_PI);
   PointMatrix w = ng_->nodes();
   if (arc_scale_ > 0 && scale > 0) w.rightCols(2) *= static_cast<float>(scale / arc_scale_);
