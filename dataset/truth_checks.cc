@@ -41,14 +41,22 @@ std::vector<cv::Point> OuterContour(const cv::Mat& mask) {
   });
 }
 
-// The contour shifted so its centroid sits at `to`: shape change without rigid translation.
-std::vector<cv::Point> Centred(const std::vector<cv::Point>& contour, cv::Point2d to) {
-  if (contour.empty()) return contour;
+cv::Point2d Centroid(const std::vector<cv::Point>& contour) {
   cv::Point2d c(0, 0);
   for (const cv::Point& p : contour) c += cv::Point2d(p);
-  c *= 1.0 / contour.size();
+  return c * (1.0 / std::max<size_t>(1, contour.size()));
+}
+
+// The contour turned by `deg` about its centroid and moved so that the centroid sits at `to`.
+std::vector<cv::Point> Placed(const std::vector<cv::Point>& contour, cv::Point2d to, double deg) {
+  const cv::Point2d c = Centroid(contour);
+  const double cs = std::cos(deg * CV_PI / 180), sn = std::sin(deg * CV_PI / 180);
   std::vector<cv::Point> out;
-  for (const cv::Point& p : contour) out.push_back(p + cv::Point(cvRound(to.x - c.x), cvRound(to.y - c.y)));
+  out.reserve(contour.size());
+  for (const cv::Point& p : contour) {
+    const cv::Point2d d = cv::Point2d(p) - c;
+    out.emplace_back(cvRound(to.x + cs * d.x - sn * d.y), cvRound(to.y + sn * d.x + cs * d.y));
+  }
   return out;
 }
 
@@ -68,6 +76,33 @@ double Hausdorff(const std::vector<cv::Point>& a, const std::vector<cv::Point>& 
     return worst;
   };
   return std::max(directed(a, b), directed(b, a));
+}
+
+// Shape change without rigid motion: the Hausdorff distance to the rest contour once the contour's
+// centroid is moved onto the rest's and it is turned by the angle that fits best (within ±30°), so
+// that an object rolling, sliding or turning in the hand does not count as deformed. `rest_distance`
+// is the distance transform of the rest contour; the angle minimises the mean distance to it.
+double RigidlyAlignedHausdorff(const std::vector<cv::Point>& contour, const std::vector<cv::Point>& rest,
+                               const cv::Mat& rest_distance) {
+  if (contour.empty()) return std::numeric_limits<double>::infinity();
+  const cv::Point2d to = Centroid(rest);
+  const cv::Rect inside(0, 0, rest_distance.cols, rest_distance.rows);
+  auto misfit = [&](double deg) {
+    double sum = 0;
+    for (const cv::Point& p : Placed(contour, to, deg)) {
+      sum += inside.contains(p) ? rest_distance.at<float>(p) : rest_distance.cols + rest_distance.rows;
+    }
+    return sum;
+  };
+  double best = 0, best_misfit = misfit(0);
+  for (double step : {1.0, 0.1}) {  // whole degrees over ±30°, then tenths around the best
+    const double centre = best, span = step == 1.0 ? 30 : 1;
+    for (double deg = centre - span; deg <= centre + span + 1e-9; deg += step) {
+      const double m = misfit(deg);
+      if (m < best_misfit) best_misfit = m, best = deg;
+    }
+  }
+  return Hausdorff(Placed(contour, to, best), rest, rest_distance.size());
 }
 
 std::vector<double> Ranks(const std::vector<double>& v) {
@@ -304,6 +339,9 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   // Images: deformation and occlusion from the silhouettes, colour and markers from frame and mask.
   const cv::Mat rest = ReadMask(paths.Silhouette(0));
   const std::vector<cv::Point> rest_contour = OuterContour(rest);
+  cv::Mat rest_distance(rest.size(), CV_8U, cv::Scalar(255));
+  for (const cv::Point& p : rest_contour) rest_distance.at<unsigned char>(p) = 0;
+  cv::distanceTransform(rest_distance, rest_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const cv::Rect box = cv::boundingRect(rest);
   r.rest_width_px = std::min(box.width, box.height);
   if (r.rest_width_px <= 0) throw InputError(paths.Silhouette(0).string() + ": the object is not in the first frame");
@@ -314,13 +352,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   for (int i = 0; i < r.frames; i += stride) {
     const cv::Mat silhouette = ReadMask(paths.Silhouette(i));
     const cv::Mat mask = ReadMask(paths.Mask(i));
-    // Shape change: the silhouette's contour against the rest contour, centroids aligned so that the
-    // object rolling or sliding in the hand does not count as deformation.
-    cv::Point2d rest_centre(0, 0);
-    for (const cv::Point& p : rest_contour) rest_centre += cv::Point2d(p);
-    rest_centre *= 1.0 / std::max<size_t>(1, rest_contour.size());
-    const double deformation =
-        Hausdorff(Centred(OuterContour(silhouette), rest_centre), rest_contour, silhouette.size());
+    // Shape change: the silhouette's contour against the rest contour, rigid motion taken out.
+    const double deformation = RigidlyAlignedHausdorff(OuterContour(silhouette), rest_contour, rest_distance);
     r.max_deformation_px = std::max(r.max_deformation_px, deformation);
     const bool open = HandOpen(state[i]);
     if (deformation > 0.05 * r.rest_width_px) squeezed = true;

@@ -166,6 +166,32 @@ TEST_F(SqueezeDatasetTest, AllClosingsAroundTheCentroid) {
   EXPECT_THAT(r.ToJson(), ::testing::HasSubstr("\"squeeze_centroid_inside_every_closing\": true"));
 }
 
+// Deformation is shape change only: an oval that comes back turned by 25 deg and moved by (2, 1) px
+// after the hand opens is not deformed, while its squeezed frames are.
+TEST_F(SqueezeDatasetTest, AnObjectTurnedAndMovedAfterReleaseIsNotDeformed) {
+  const DatasetPaths paths{dir_.path()};
+  auto oval = [](cv::Point centre, cv::Size axes, double angle_deg) {
+    cv::Mat m(kSize, kSize, CV_8U, cv::Scalar(0));
+    cv::ellipse(m, centre, axes, angle_deg, 0, 360, cv::Scalar(255), cv::FILLED);
+    return m;
+  };
+  const cv::Mat rest = oval({20, 20}, {12, 6}, 0), squeezed = oval({20, 20}, {9, 8}, 0),
+                turned = oval({22, 21}, {12, 6}, 25);
+  for (int i = 0; i < kFrames; ++i) {
+    const cv::Mat& m = i == 0 ? rest : i == 3 ? turned : squeezed;  // frame 3 is the open hand
+    cv::Mat frame(kSize, kSize, CV_8UC3, cv::Scalar(90, 90, 90));
+    frame.setTo(cv::Scalar(0, 128, 255), m);
+    for (const auto& path : {paths.Mask(i), paths.Silhouette(i)}) WriteImage(path, m);
+    WriteImage(paths.Frame(i), frame);
+  }
+  const TruthReport r = CheckWithState(state_csv_);
+  EXPECT_EQ(r.rest_width_px, 13);
+  EXPECT_GE(r.max_deformation_px, 3);  // the squeeze: 12 -> 9 px half-length
+  // What is left is the rasterisation of the turned oval, at most a pixel's diagonal; aligned by the
+  // centroid alone, its ends would lie ~5 px from the rest outline.
+  EXPECT_LE(r.final_deformation_frac * r.rest_width_px, std::sqrt(2.0) + 1e-9);
+}
+
 TEST_F(SqueezeDatasetTest, OlderStateWithoutContactColumnsChecksFine) {
   const TruthReport r = CheckWithState(StateCsvBeforeContacts(state_csv_));
   EXPECT_FALSE(r.grasp_contacts_measured);
