@@ -1,7 +1,9 @@
 // Frames generated per second for each scene at 320x240: physics (and sensors) alone, with the colour
 // frame, and with the colour frame plus ground truth (one segmentation pass, contour, markers).
 // The render benchmarks also time each stage inside the same frames: added_pct is render (+ truth)
-// over physics, the figure of issue 2's "at most 50 %" goal.
+// over physics, the figure of issue 2's "at most 50 %" goal. Every benchmark also reports MuJoCo's
+// own stage timers (collision, constraint build and projection, solver, integration; ms per frame)
+// and per step the solver's iterations, contacts and constraint rows: where each scene's cost goes.
 // Not run by CI.
 //   build/bench/sim_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -18,6 +20,39 @@ namespace {
 // deepest included, not only the first close.
 constexpr int kFrames = 300;
 
+void Add(const PhysicsProfile& p, PhysicsProfile* sum) {
+  sum->steps += p.steps;
+  sum->step_s += p.step_s;
+  sum->forward_s += p.forward_s;
+  sum->frame_forward_s += p.frame_forward_s;
+  sum->collision_s += p.collision_s;
+  sum->make_constraints_s += p.make_constraints_s;
+  sum->project_s += p.project_s;
+  sum->solver_s += p.solver_s;
+  sum->kinematics_s += p.kinematics_s + p.inertia_s + p.velocity_s + p.actuation_s + p.acceleration_s;
+  sum->solver_iterations += p.solver_iterations;
+  sum->contacts += p.contacts;
+  sum->constraints += p.constraints;
+}
+
+// MuJoCo's stages per camera frame, ms (`other_ms`: kinematics, inertia, velocity, actuation and
+// acceleration together), and per step the solver's iterations, contacts and constraints.
+void ReportPhysicsProfile(const PhysicsProfile& p, int frames, benchmark::State* state) {
+  if (frames == 0 || p.steps == 0) return;
+  const double per_frame_ms = 1e3 / frames;
+  state->counters["mj_step_ms"] = p.step_s * per_frame_ms;
+  state->counters["collision_ms"] = p.collision_s * per_frame_ms;
+  state->counters["make_ms"] = p.make_constraints_s * per_frame_ms;
+  state->counters["project_ms"] = p.project_s * per_frame_ms;
+  state->counters["solver_ms"] = p.solver_s * per_frame_ms;
+  state->counters["other_ms"] = p.kinematics_s * per_frame_ms;
+  state->counters["integrate_ms"] = p.integration_s() * per_frame_ms;
+  state->counters["steps_per_frame"] = double(p.steps) / frames;
+  state->counters["solver_iters"] = double(p.solver_iterations) / p.steps;
+  state->counters["contacts"] = double(p.contacts) / p.steps;
+  state->counters["constraints"] = double(p.constraints) / p.steps;
+}
+
 void RunScene(benchmark::State& state, const std::string& name, bool render, bool truth) {
   Scene scene = LoadScene(ResolveScene(name, DefaultScenesDir()));
   scene.render.width = 320;
@@ -26,8 +61,10 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
   SimulatorOptions options;
   options.render = render;
   options.ground_truth = truth;
+  options.profile_physics = true;
   int frames = 0;
   StageTimes total;
+  PhysicsProfile physics;
   for (auto _ : state) {
     state.PauseTiming();
     Simulator sim(scene, 1, options);  // model compile and settling are not per-frame costs
@@ -37,11 +74,13 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
     total.physics_s += sim.stage_times().physics_s;
     total.render_s += sim.stage_times().render_s;
     total.truth_s += sim.stage_times().truth_s;
+    Add(sim.physics_profile(), &physics);
   }
   state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
   state.counters["realtime_x"] = benchmark::Counter(frames / scene.render.fps, benchmark::Counter::kIsRate);
   // The stages timed inside the same frames: their ratio does not drift with the machine's speed
   // between benchmarks the way frames_per_s of separate runs can (±15 % here).
+  ReportPhysicsProfile(physics, frames, &state);
   if (render) {
     state.counters["physics_ms"] = 1e3 * total.physics_s / frames;
     state.counters["render_ms"] = 1e3 * total.render_s / frames;

@@ -19,6 +19,7 @@ softbench_library(sim
     model_loader.cc
     mujoco_errors.cc
     offscreen_renderer.cc
+    physics_profile.cc
     scene.cc
     simulator.cc
     dataset_writer.cc

@@ -77,6 +77,7 @@ struct Simulator::Impl {
   std::unique_ptr<OffscreenRenderer> renderer;
   SimulatorOptions options;
   StageTimes stage_times;
+  PhysicsProfile step_counts;  // solver iterations, contacts, constraints since frame 0
   double object_radius_m = 0;  // the object's largest half extent (HiddenBySurfaceInFront)
   PinholeCamera camera;
   mjvOption show_all;       // everything but composite element geoms (group 3) and sites
@@ -108,6 +109,7 @@ struct Simulator::Impl {
     hand->SetTargets(motor, spread_motor_target);
     hand->ApplyControl(m, d);
     mj_step(m, d);
+    CountStep(d, &step_counts);
     ThrowOnMujocoWarnings(d, context + " at t = " + std::to_string(t) + " s");
   }
 
@@ -205,6 +207,7 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
   scene_.Validate("scene " + scene_.name);
   Impl& s = *impl_;
   s.options = options;
+  if (options.profile_physics) EnableMujocoTimers();
   s.options.ground_truth = options.ground_truth && options.render;
   s.context = "scene " + scene_.name;
 
@@ -256,6 +259,7 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
   }
   s.t0 = s.d->time;
   mj_forward(s.m, s.d);
+  ResetPhysicsTimers(s.d);  // the profile covers the frames, not the settling
   s.previous_xpos.assign(s.d->xpos, s.d->xpos + 3 * s.m->nbody);
 
   mjv_defaultOption(&s.show_all);
@@ -330,6 +334,8 @@ bool Simulator::Replay(FrameRecord* out) { return Advance(out, false); }
 
 const StageTimes& Simulator::stage_times() const { return impl_->stage_times; }
 
+PhysicsProfile Simulator::physics_profile() const { return ReadPhysicsProfile(impl_->d, impl_->step_counts); }
+
 bool Simulator::Advance(FrameRecord* out, bool render) {
   Impl& s = *impl_;
   if (s.next_frame >= scene_.render.frames) return false;
@@ -338,7 +344,9 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   const double frame_time = frame / scene_.render.fps;
   const double dt = s.m->opt.timestep;
   while (s.d->time - s.t0 < frame_time - 0.5 * dt) s.Step();
+  const double forward_before_s = s.d->timer[mjTIMER_FORWARD].duration;
   mj_forward(s.m, s.d);  // kinematics and contact forces at the frame's exact state
+  s.step_counts.frame_forward_s += s.d->timer[mjTIMER_FORWARD].duration - forward_before_s;
 
   // Lighting drift and background change: smooth functions of time.
   const double t = s.d->time - s.t0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dataset/dataset.h"
+#include "sim/physics_profile.h"
 #include "sim/scene.h"
 
 namespace softbench::sim {
@@ -28,6 +29,7 @@ struct FrameRecord {
 struct SimulatorOptions {
   bool render = true;        // render frames (false: physics and sensors only, e.g. for benchmarks)
   bool ground_truth = true;  // silhouette pass, masks, contour, markers (needs render)
+  bool profile_physics = false;  // time MuJoCo's stages (physics_profile(); sets mjcb_time process-wide)
 };
 
 // Wall-clock time spent per stage over all frames so far, s: stepping, sensors and exact state
@@ -66,6 +68,9 @@ class Simulator {
   double RestWidthPx() const;
 
   const StageTimes& stage_times() const;
+
+  // MuJoCo's stage timers over the frames so far (zero unless options.profile_physics).
+  PhysicsProfile physics_profile() const;
 
  private:
   struct Impl;

@@ -279,6 +279,32 @@ TEST(SimulatorTest, TruthChecksOfAShortDatasetHold) {
   EXPECT_EQ(info.calibration.strain_max_counts, 255);
 }
 
+// MuJoCo's stage timers cover the frames (not the settling) and add up: the stages inside mj_step
+// never exceed it, and one step a physics step of the scene's timestep.
+TEST(SimulatorTest, PhysicsProfileSplitsTheStepsOfTheFrames) {
+  const Scene scene = ShortScene("yellow_sponge", 6);
+  SimulatorOptions options;
+  options.render = false;
+  options.profile_physics = true;
+  Simulator sim(scene, 1, options);
+  EXPECT_EQ(sim.physics_profile().steps, 0);
+  FrameRecord rec;
+  while (sim.Next(&rec)) {}
+  const PhysicsProfile p = sim.physics_profile();
+  // Frame f is reached after f / fps of physics: 5 frames of 1/30 s at 2 ms steps.
+  EXPECT_NEAR(p.steps, 5.0 / scene.render.fps / scene.timestep_s, 1);
+  EXPECT_GT(p.step_s, 0);
+  EXPECT_GT(p.collision_s, 0);
+  EXPECT_GT(p.solver_s, 0);
+  EXPECT_GT(p.frame_forward_s, 0);
+  EXPECT_GE(p.integration_s(), 0);
+  const double inside = p.kinematics_s + p.inertia_s + p.collision_s + p.make_constraints_s + p.project_s +
+                        p.velocity_s + p.actuation_s + p.acceleration_s + p.solver_s;
+  EXPECT_LE(inside, p.forward_s * 1.001);
+  EXPECT_GT(p.constraints, p.steps);  // the composite's shape constraints, every step
+  EXPECT_GT(p.solver_iterations, 0);
+}
+
 TEST(SimulatorTest, FailedRunLeavesNoDataset) {
   Scene scene = ShortScene("round_ball", 2);
   const fs::path out = TempDir("nope") / "inner";  // parent missing

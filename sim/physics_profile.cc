@@ -1,0 +1,44 @@
+#include "sim/physics_profile.h"
+
+#include <chrono>
+#include <cstring>
+
+namespace softbench::sim {
+namespace {
+
+mjtNum SecondsSinceStart() {
+  static const auto start = std::chrono::steady_clock::now();
+  return std::chrono::duration<mjtNum>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+void EnableMujocoTimers() { mjcb_time = SecondsSinceStart; }
+
+void ResetPhysicsTimers(mjData* d) { std::memset(d->timer, 0, sizeof(d->timer)); }
+
+void CountStep(const mjData* d, PhysicsProfile* profile) {
+  ++profile->steps;
+  profile->solver_iterations += d->solver_iter;
+  profile->contacts += d->ncon;
+  profile->constraints += d->nefc;
+}
+
+PhysicsProfile ReadPhysicsProfile(const mjData* d, const PhysicsProfile& counted) {
+  PhysicsProfile p = counted;
+  const auto total = [d](int timer) { return static_cast<double>(d->timer[timer].duration); };
+  p.step_s = total(mjTIMER_STEP);
+  p.forward_s = total(mjTIMER_FORWARD);
+  p.kinematics_s = total(mjTIMER_POS_KINEMATICS);
+  p.inertia_s = total(mjTIMER_POS_INERTIA);
+  p.collision_s = total(mjTIMER_POS_COLLISION);
+  p.make_constraints_s = total(mjTIMER_POS_MAKE);
+  p.project_s = total(mjTIMER_POS_PROJECT);
+  p.velocity_s = total(mjTIMER_VELOCITY);
+  p.actuation_s = total(mjTIMER_ACTUATION);
+  p.acceleration_s = total(mjTIMER_ACCELERATION);
+  p.solver_s = total(mjTIMER_CONSTRAINT);
+  return p;
+}
+
+}  // namespace softbench::sim
