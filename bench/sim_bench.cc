@@ -17,8 +17,13 @@ namespace softbench::sim {
 namespace {
 
 // The default sequence (10 s of a 30 fps camera): every squeeze cycle of the shipped scenes, the
-// deepest included, not only the first close.
-constexpr int kFrames = 300;
+// deepest included, not only the first close. SOFTBENCH_BENCH_FRAMES sets fewer, e.g. to count
+// instructions under valgrind --tool=callgrind, whose counts do not depend on the machine's load.
+int BenchFrames() {
+  const char* env = std::getenv("SOFTBENCH_BENCH_FRAMES");
+  const int frames = env ? std::atoi(env) : 300;
+  return frames > 0 ? frames : 300;
+}
 
 void Add(const PhysicsProfile& p, PhysicsProfile* sum) {
   sum->steps += p.steps;
@@ -57,7 +62,7 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
   Scene scene = LoadScene(ResolveScene(name, DefaultScenesDir()));
   scene.render.width = 320;
   scene.render.height = 240;
-  scene.render.frames = kFrames;
+  scene.render.frames = BenchFrames();
   SimulatorOptions options;
   options.render = render;
   options.ground_truth = truth;
