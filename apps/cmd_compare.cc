@@ -285,6 +285,9 @@ void RunCompare(const CompareFlags& flags) {
     throw InputError("model " + flags.model + ": its training dataset " + model.training.dataset +
                      " no longer exists (compare needs the training samples; regenerate it or retrain)");
   }
+  // A model of a real recording has no simulated scene to replay at unseen forces.
+  dataset::RequireTruth(dataset::ReadInfo(dataset::DatasetPaths{model.training.dataset}.Info()),
+                        model.training.dataset, "compare");
   const learning::TrainTestSets sets = learning::LoadTrainTestSetsOf(model, flags.model);
   const dataset::DatasetInfo& trained = sets.info;
 

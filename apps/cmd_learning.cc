@@ -94,6 +94,14 @@ void RunTrain(const TrainFlags& flags) {
                                                  : learning::ConstantVariablePolicy::kReject;
   options.Validate();
   const fs::path out = flags.out.empty() ? fs::path(info.object + ".json") : fs::path(flags.out);
+  // A model database is a folder of model files (`softbench models DIR`): make it on first use, before
+  // the training time is spent.
+  if (const fs::path parent = out.parent_path(); !parent.empty()) {
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec) && (!fs::create_directories(parent, ec) || ec)) {
+      throw InputError(out.string() + ": cannot open for writing");
+    }
+  }
 
   // Train with a progress bar showing the current errors.
   ProgressBar bar(flags.epochs, "train");

@@ -23,6 +23,7 @@ void Run(const SheetArgs& a) {
   if (a.columns < 1) throw InputError("--columns = " + std::to_string(a.columns) + ", expected >= 1");
   const dataset::DatasetPaths paths{a.dataset};
   const dataset::DatasetInfo info = dataset::ReadInfo(paths.Info());
+  dataset::RequireTruth(info, paths.root, "sheet");
   const auto contours = dataset::ReadContours(paths.Contours(), info.frame_count);
   const auto markers = dataset::ReadLabeledPoints(paths.Markers(), info.frame_count);
   const auto grid = dataset::ReadLabeledPoints(paths.Grid(), info.frame_count);

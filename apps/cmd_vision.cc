@@ -40,6 +40,7 @@ struct TrackFlags {
   std::string input;
   std::string method = "ng";
   std::string out;
+  bool allow_gaps = false;
   VisionFlags vision;
 };
 
@@ -64,7 +65,7 @@ nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json
 // track
 
 void RunTrack(const TrackFlags& flags) {
-  vision::FrameSource source(flags.input);
+  vision::FrameSource source(flags.input, vision::FrameSourceOptions{flags.allow_gaps});
   const bool is_dataset = source.kind() == vision::InputKind::kDataset;
   ContourTrackerParams params = MakeParams(flags.vision, source.info());
   WarnAboutIgnoredFlags(flags.vision, params);
@@ -89,6 +90,11 @@ void RunTrack(const TrackFlags& flags) {
         track_csv.Write(dataset::TrackFrameToCsv(frame, nodes, node_count));
       });
   track_csv.Commit();
+  // Frames a damaged video lost are not in track.csv: its rows number the frames that remain.
+  for (const vision::FrameGap& g : source.gaps()) {
+    std::fprintf(stderr, "warning: %s: damaged video, %s missing; %s numbers the frames that remain 0, 1, 2, ...\n",
+                 flags.input.c_str(), vision::GapText(g).c_str(), out.string().c_str());
+  }
 
   const vision::TrackerTimes& t = result.times;
   const int node_count = result.track.node_count, contour_node_count = result.contour_node_count;
@@ -297,6 +303,9 @@ void AddVisionCommands(CLI::App& app) {
       ->capture_default_str();
   track->add_option("--out", track_flags->out, "track.csv to write; default INPUT/track.csv for a dataset, else "
                                                "./track.csv");
+  track->add_flag("--allow-gaps", track_flags->allow_gaps,
+                  "A video that lost frames (damaged): track the frames that remain, with a warning naming "
+                  "the lost ones (default: an error)");
   AddVisionFlags(track, &track_flags->vision);
   track->callback([track_flags] { RunTrack(*track_flags); });
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
 #endif
   softbench::apps::AddSheetCommand(app);
   softbench::apps::AddCheckCommand(app);
+  softbench::apps::AddDatasetCommands(app);
   softbench::apps::AddVisionCommands(app);
   softbench::apps::AddLearningCommands(app);
 #ifdef SOFTBENCH_WITH_SIM

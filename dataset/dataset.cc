@@ -28,6 +28,12 @@ fs::path DatasetPaths::Silhouette(int frame) const {
   return root / "truth" / "silhouette" / FrameFileName(frame);
 }
 
+void RequireTruth(const DatasetInfo& info, const fs::path& root, const std::string& command) {
+  if (info.has_truth) return;
+  throw InputError(root.string() + " is a recording without truth/: " + command +
+                   " needs the simulator's ground truth (docs/dataset.md)");
+}
+
 void DatasetInfo::Validate(const std::string& source) const {
   std::vector<std::string> problems;
   auto check = [&](bool ok, const std::string& what) {
@@ -171,6 +177,7 @@ DatasetInfo ParseInfo(const std::string& text, const std::string& source) {
   info.height = Field<int>(j, "height", source);
   info.frame_count = Field<int>(j, "frame_count", source);
   info.has_grid = OptionalField<bool>(j, "has_grid", false, source);
+  info.has_truth = OptionalField<bool>(j, "has_truth", true, source);  // datasets before it were all simulated
   info.software_version = OptionalField<std::string>(j, "software_version", "", source);
   if (const json* cam = OptionalObject(j, "camera", source)) {
     const std::string cs = source + " camera";
@@ -210,6 +217,7 @@ std::string InfoToJson(const DatasetInfo& info) {
       {"height", info.height},
       {"frame_count", info.frame_count},
       {"has_grid", info.has_grid},
+      {"has_truth", info.has_truth},
       {"camera",
        {{"fx", info.intrinsics.fx},
         {"fy", info.intrinsics.fy},
@@ -459,6 +467,16 @@ std::string StateToCsv(const std::vector<StateSample>& samples) {
 
 Track ReadTrack(const fs::path& path, int expected_frames) {
   return ParseTrack(ReadFile(path), path.string(), expected_frames);
+}
+
+Track ReadTrackOfDataset(const fs::path& path, const DatasetInfo& info, const fs::path& info_path) {
+  Track track = ReadTrack(path);
+  // Frame f of the track is frame f of the dataset: never cut or pad one to fit the other.
+  if (static_cast<int>(track.frames.size()) != info.frame_count) {
+    throw InputError(path.string() + ": " + std::to_string(track.frames.size()) + " frames, expected " +
+                     std::to_string(info.frame_count) + " as " + info_path.string() + " states");
+  }
+  return track;
 }
 
 Track ParseTrack(const std::string& text, const std::string& source, int expected_frames) {

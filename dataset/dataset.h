@@ -55,6 +55,7 @@ struct DatasetInfo {
   int height = 0;              // frame height, px, > 0
   int frame_count = 0;         // number of frames, 1..kMaxFrameCount
   bool has_grid = false;       // the object carries a printed grid (truth/grid.csv is non-empty)
+  bool has_truth = true;       // false for a real recording (softbench import): no truth/ folder
   CameraIntrinsics intrinsics;
   CameraPose camera_pose;
   SensorCalibration calibration;
@@ -147,6 +148,10 @@ struct DatasetPaths {
 // "000042.png"
 std::string FrameFileName(int frame);
 
+// Throws InputError "DIR is a recording without truth/: COMMAND needs the simulator's ground truth
+// (docs/dataset.md)" when `info` (read from `root`) has no truth; `command` is e.g. "eval".
+void RequireTruth(const DatasetInfo& info, const std::filesystem::path& root, const std::string& command);
+
 // Each reader below takes a path; its Parse twin takes the file's text, with `source` naming it in
 // errors (the path readers call them; fuzz targets and tests use them directly).
 
@@ -184,6 +189,10 @@ std::string StateToCsv(const std::vector<StateSample>& samples);
 // track.csv. Every frame 0..n-1 must be present with the same node ids 0..node_count-1; x,y may be
 // NaN only on kLost frames. `expected_frames` < 0 accepts any count.
 Track ReadTrack(const std::filesystem::path& path, int expected_frames = -1);
+// The same, the count taken from a dataset: a track of another length is an error naming both files
+// ("track.csv: 23 frames, expected 24 as ds/dataset.json states").
+Track ReadTrackOfDataset(const std::filesystem::path& path, const DatasetInfo& info,
+                         const std::filesystem::path& info_path);
 Track ParseTrack(const std::string& csv_text, const std::string& source, int expected_frames = -1);
 std::string TrackToCsv(const Track& track);
 // The same text in pieces, for writing a track as it is made: the header line, then each frame's rows.

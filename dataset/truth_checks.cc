@@ -227,6 +227,7 @@ double LoadingCorrelation(const std::vector<double>& force, const std::vector<do
 TruthReport CheckTruth(const fs::path& root, int stride) {
   const DatasetPaths paths{root};
   const DatasetInfo info = ReadInfo(paths.Info());
+  RequireTruth(info, root, "check");
   const std::vector<SensorSample> sensors = ReadSensors(paths.Sensors(), info.frame_count);
   const std::vector<StateSample> state = ReadState(paths.State(), info.frame_count);
   const auto markers = ReadLabeledPoints(paths.Markers(), info.frame_count);

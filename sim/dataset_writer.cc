@@ -1,5 +1,6 @@
 #include "sim/dataset_writer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
+#include "dataset/manifest.h"
 #include "sim/mujoco_errors.h"
 #include "sim/simulator.h"
 
@@ -25,21 +27,31 @@ namespace {
 
 constexpr const char* kCheckpointFile = "resume.json";  // inside the staging folder only
 
-void WritePng(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  if (!cv::imwrite(path.string(), image, params)) throw InputError(path.string() + ": cannot write image");
+// Encodes to memory, writes the bytes and returns their SHA-256 for the manifest (hashing what was
+// encoded costs no second read).
+std::string WritePng(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes, params)) throw InputError(path.string() + ": cannot encode image");
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw InputError(path.string() + ": cannot write image");
+  Sha256 h;
+  h.Update(bytes.data(), bytes.size());
+  return h.HexDigest();
 }
 
 // Fixed compression settings keep the bytes identical from run to run.
-void WriteFramePng(const fs::path& path, const cv::Mat& image) {
+std::string WriteFramePng(const fs::path& path, const cv::Mat& image) {
   static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  WritePng(path, image, kParams);
+  return WritePng(path, image, kParams);
 }
 
 // Masks hold only 0 and 255: a 1-bit PNG (read back as 0/255 by any PNG reader) encodes 8x faster
 // than an 8-bit one and takes half the space.
-void WriteMaskPng(const fs::path& path, const cv::Mat& mask) {
+std::string WriteMaskPng(const fs::path& path, const cv::Mat& mask) {
   static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3, cv::IMWRITE_PNG_BILEVEL, 1};
-  WritePng(path, mask, kParams);
+  return WritePng(path, mask, kParams);
 }
 
 // One CSV line of numbers, with its newline.
@@ -59,7 +71,7 @@ class CsvStream {
   // A new file with its header.
   CsvStream(const fs::path& path, const std::string& header) : path_(path), out_(path, std::ios::binary) {
     if (!out_) throw InputError(path.string() + ": cannot open for writing");
-    Line(header + '\n');
+    if (!header.empty()) Line(header + '\n');  // the manifest has none
   }
   // An existing file cut to its first `bytes` bytes (a checkpoint), to be continued.
   CsvStream(const fs::path& path, uintmax_t bytes) : path_(path) {
@@ -143,6 +155,7 @@ std::optional<Checkpoint> ReadCheckpoint(const fs::path& staging) {
     c.run = j.at("run");
     c.frames_done = j.at("frames_done").get<int>();
     for (const auto& [file, header] : StreamedCsvs()) c.bytes[file] = j.at("bytes").at(file).get<uintmax_t>();
+    c.bytes[dataset::kManifestFile] = j.at("bytes").at(dataset::kManifestFile).get<uintmax_t>();
     return c;
   } catch (const std::exception&) {
     return std::nullopt;
@@ -169,6 +182,30 @@ bool IsCompleteDatasetOf(const fs::path& out, const Scene& scene, const Generate
                      "); use --force to replace it");
   }
   return true;
+}
+
+// --resume: the frames an interrupted run saved must still be the ones it wrote (a frame deleted or
+// damaged since would otherwise end up missing from a "complete" dataset).
+void CheckSavedFrames(const AtomicOutputDir& out, const Checkpoint& checkpoint) {
+  const fs::path path = out.staging() / dataset::kManifestFile;
+  std::string text = ReadFile(path);
+  const uintmax_t bytes = checkpoint.bytes.at(dataset::kManifestFile);
+  if (text.size() < bytes) {
+    throw InputError("--resume: " + path.string() + ": shorter than its checkpoint (" + std::to_string(bytes) +
+                     " bytes); the interrupted run was removed, rerun without --resume");
+  }
+  text.resize(bytes);
+  const std::vector<dataset::ManifestEntry> entries = dataset::ParseManifest(text, path.string());
+  dataset::ManifestCheck check = dataset::CheckEntries(out.staging(), entries);
+  const size_t expected = 3 * static_cast<size_t>(checkpoint.frames_done);
+  if (entries.size() != expected) {
+    check.missing.push_back(std::to_string(expected - std::min(expected, entries.size())) +
+                            " frame images not in the manifest");
+  }
+  if (!check.ok()) {
+    throw InputError("--resume: " + out.staging().string() + ": the saved frames are not as written (" +
+                     check.Problems() + "); the interrupted run was removed, rerun without --resume");
+  }
 }
 
 }  // namespace
@@ -239,6 +276,11 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
     csv.push_back(checkpoint ? std::make_unique<CsvStream>(out.staging() / file, checkpoint->bytes.at(file))
                              : std::make_unique<CsvStream>(out.staging() / file, header));
   }
+  // The manifest streams like the CSVs: each frame's three images as they are written.
+  const fs::path manifest_path = out.staging() / dataset::kManifestFile;
+  if (checkpoint) CheckSavedFrames(out, *checkpoint);
+  CsvStream manifest = checkpoint ? CsvStream(manifest_path, checkpoint->bytes.at(dataset::kManifestFile))
+                                  : CsvStream(manifest_path, "");
   CsvStream& sensors = *csv[0];
   CsvStream& contours = *csv[1];
   CsvStream& markers = *csv[2];
@@ -276,9 +318,10 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   ProgressBar bar(scene.render.frames, options.label.empty() ? "generate " + scene.name : options.label);
   while (sim.Next(&rec)) {
     const int f = rec.frame;
-    WriteFramePng(paths.Frame(f), rec.image);
-    WriteMaskPng(paths.Mask(f), rec.mask);
-    WriteMaskPng(paths.Silhouette(f), rec.silhouette);
+    const std::string name = dataset::FrameFileName(f);
+    manifest.Line(dataset::ManifestLine("frames/" + name, WriteFramePng(paths.Frame(f), rec.image)));
+    manifest.Line(dataset::ManifestLine("truth/mask/" + name, WriteMaskPng(paths.Mask(f), rec.mask)));
+    manifest.Line(dataset::ManifestLine("truth/silhouette/" + name, WriteMaskPng(paths.Silhouette(f), rec.silhouette)));
     sensors.Line(SensorRow(rec.sensors));
     for (const dataset::Point2& p : rec.contour) contours.Row({double(f), p.x, p.y});
     for (const dataset::LabeledPoint& m : rec.markers) {
@@ -290,6 +333,7 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
     // Checkpoint: this frame's images are written and its rows flushed; record where the CSVs end.
     json bytes;
     for (size_t i = 0; i < csv.size(); ++i) bytes[StreamedCsvs()[i].first] = csv[i]->Flush();
+    bytes[dataset::kManifestFile] = manifest.Flush();
     WriteFileAtomically(out.staging() / kCheckpointFile,
                         json{{"run", run}, {"frames_done", f + 1}, {"bytes", bytes}}.dump() + "\n");
     if (options.progress) bar.Update(f + 1);
@@ -303,6 +347,13 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   // The checkpoint goes and dataset.json comes last: its presence marks the run complete.
   fs::remove(out.staging() / kCheckpointFile, ec);
   WriteFileAtomically(paths.Info(), dataset::InfoToJson(info));
+  // Then the manifest's last lines: the whole files, dataset.json last.
+  for (const auto& [file, header] : StreamedCsvs()) {
+    manifest.Line(dataset::ManifestLine(file, dataset::Sha256OfFile(out.staging() / file)));
+  }
+  manifest.Line(dataset::ManifestLine("truth/state.csv", dataset::Sha256OfFile(paths.State())));
+  manifest.Line(dataset::ManifestLine("dataset.json", dataset::Sha256OfFile(paths.Info())));
+  manifest.Close();
   out.Commit();
 
   summary.frames = scene.render.frames;

@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
+#include "dataset/manifest.h"
 #include "sim/dataset_writer.h"
 #include "sim/mujoco_errors.h"
 
@@ -176,6 +177,9 @@ std::string IncompleteReason(const SweepJob& job, const fs::path& folder) {
         if (!fs::is_regular_file(p, ec)) return "incomplete: " + fs::relative(p, folder).string() + " missing";
       }
     }
+    // Present is not enough: every file must still be the one generate wrote.
+    const dataset::ManifestCheck check = dataset::VerifyDataset(folder);
+    if (!check.ok()) return check.Problems();
   } catch (const InputError& e) {
     return std::string("incomplete: ") + e.what();
   }

@@ -17,6 +17,7 @@ softbench_library(vision
     outline_match.cc
     overlay.cc
     polygon.cc
+    recording_import.cc
     track_recording.cc
     video_decoder.cc
   PUBLIC_LIBS softbench::common softbench::dataset Eigen3::Eigen ${OpenCV_LIBS} PkgConfig::LIBAV)

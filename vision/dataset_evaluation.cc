@@ -59,6 +59,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   r.info = *source.info();
   const dataset::DatasetInfo& info = r.info;
   const dataset::DatasetPaths paths{root};
+  dataset::RequireTruth(info, root, "eval");
   const int frames = options.frames > 0 ? std::min(options.frames, info.frame_count) : info.frame_count;
   const ContourTrackerParams& params = options.params;
   params.Validate();
@@ -71,7 +72,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   if (fs::exists(paths.Markers())) markers = dataset::ReadLabeledPoints(paths.Markers(), info.frame_count);
   if (info.has_grid && fs::exists(paths.Grid())) grid = dataset::ReadLabeledPoints(paths.Grid(), info.frame_count);
   std::optional<dataset::Track> given_track;
-  if (!options.track.empty()) given_track = dataset::ReadTrack(options.track, info.frame_count);
+  if (!options.track.empty()) given_track = dataset::ReadTrackOfDataset(options.track, info, paths.Info());
   r.given_track = given_track.has_value();
 
   auto read_mask = [&](int i) {

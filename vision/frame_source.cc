@@ -20,11 +20,15 @@ bool IsImageFile(const fs::path& p) {
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
+// Cameras and tools name frames frame1.png … frame10.png as often as frame0001.png: natural order
+// keeps both in sequence (a plain sort tracks frame10 right after frame1).
 std::vector<fs::path> ListImages(const fs::path& dir) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && IsImageFile(e.path())) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
+    return NaturalLess(a.filename().string(), b.filename().string());
+  });
   return files;
 }
 
@@ -56,6 +60,40 @@ std::pair<int64_t, int64_t> HeaderSize(const std::string& b, bool png) {
 
 }  // namespace
 
+bool NaturalLess(const std::string& a, const std::string& b) {
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  size_t i = 0, j = 0;
+  int zeros_order = 0;  // tie-break: more leading zeros first, decided at the first difference
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      // Compare the digit runs as numbers: skip leading zeros, then longer is larger, then digit by digit.
+      size_t za = i, zb = j;
+      while (za < a.size() && a[za] == '0') ++za;
+      while (zb < b.size() && b[zb] == '0') ++zb;
+      size_t ea = za, eb = zb;
+      while (ea < a.size() && digit(a[ea])) ++ea;
+      while (eb < b.size() && digit(b[eb])) ++eb;
+      if (ea - za != eb - zb) return ea - za < eb - zb;
+      const int c = a.compare(za, ea - za, b, zb, eb - zb);
+      if (c != 0) return c < 0;
+      if (zeros_order == 0 && za - i != zb - j) zeros_order = za - i > zb - j ? -1 : 1;
+      i = ea;
+      j = eb;
+    } else {
+      if (a[i] != b[j]) return static_cast<unsigned char>(a[i]) < static_cast<unsigned char>(b[j]);
+      ++i;
+      ++j;
+    }
+  }
+  if (i < a.size() || j < b.size()) return j < b.size();  // the shorter rest sorts first
+  return zeros_order < 0;
+}
+
+std::string GapText(const FrameGap& gap) {
+  if (gap.count == 1) return "frame " + std::to_string(gap.first);
+  return "frames " + std::to_string(gap.first) + ".." + std::to_string(gap.first + gap.count - 1);
+}
+
 cv::Mat DecodeImage(const std::string& bytes, const std::string& where) {
   // Only what FrameSource lists (PNG, JPEG): other formats OpenCV would sniff are not inputs.
   const bool png = bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
@@ -78,7 +116,7 @@ cv::Mat DecodeImage(const std::string& bytes, const std::string& where) {
   return bgr;
 }
 
-FrameSource::FrameSource(const fs::path& input) : input_(input) {
+FrameSource::FrameSource(const fs::path& input, FrameSourceOptions options) : input_(input), options_(options) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw InputError(input.string() + ": no such file or folder");
   if (fs::is_directory(input, ec)) {
@@ -89,6 +127,15 @@ FrameSource::FrameSource(const fs::path& input) : input_(input) {
       info_ = dataset::ReadInfo(paths.Info());
       frame_count_ = info_->frame_count;
       for (int i = 0; i < frame_count_; ++i) files_.push_back(paths.Frame(i));
+      // Frames beyond frame_count would be left out without a word.
+      if (fs::is_directory(input / "frames", ec)) {
+        const size_t images = ListImages(input / "frames").size();
+        if (images > files_.size()) {
+          throw InputError((input / "frames").string() + ": holds " + std::to_string(images) +
+                           " images, but " + paths.Info().string() + " says frame_count = " +
+                           std::to_string(frame_count_));
+        }
+      }
       return;
     }
     kind_ = InputKind::kImageFolder;
@@ -106,9 +153,26 @@ FrameSource::FrameSource(const fs::path& input) : input_(input) {
 bool FrameSource::Read(cv::Mat* bgr) {
   std::string where;
   if (kind_ == InputKind::kVideo) {
-    if (!video_->Read(bgr)) {
+    if (ended_ || !video_->Read(bgr)) {
       if (next_ == 0) throw InputError(input_.string() + ": no frame could be read from the video");
+      // A cut file ends early: the container still declares how many frames it had.
+      const int seen = source_frame_ + 1;
+      if (!std::exchange(ended_, true) && frame_count_ > seen) {
+        NoteGap(seen, frame_count_ - seen,
+                "the video ends after frame " + std::to_string(seen - 1) + " but declares " +
+                    std::to_string(frame_count_) + " frames");
+      }
       return false;
+    }
+    // Timestamps that jump say frames were lost in between (a damaged stream the demuxer skipped).
+    const int64_t index = video_->frame_index();
+    const int expected = source_frame_ + 1;
+    if (index > expected && index <= dataset::kMaxFrameCount) {
+      NoteGap(expected, static_cast<int>(index - expected),
+              "decoding jumped from frame " + std::to_string(expected - 1) + " to frame " + std::to_string(index));
+      source_frame_ = static_cast<int>(index);
+    } else {
+      source_frame_ = expected;
     }
     where = "frame " + std::to_string(next_) + " (" + input_.string() + ")";
   } else {
@@ -122,6 +186,7 @@ bool FrameSource::Read(cv::Mat* bgr) {
       throw InputError(where + ": cannot read the image (missing or unreadable file)");
     }
     *bgr = DecodeImage(bytes, where);
+    source_frame_ = next_;
   }
   // 8-bit BGR, as every vision function expects.
   if (bgr->depth() != CV_8U) {
@@ -143,6 +208,15 @@ bool FrameSource::Read(cv::Mat* bgr) {
   }
   ++next_;
   return true;
+}
+
+void FrameSource::NoteGap(int first, int count, const std::string& why) {
+  const FrameGap gap{first, count};
+  if (!options_.allow_gaps) {
+    throw InputError(input_.string() + ": damaged video, " + GapText(gap) + " missing (" + why +
+                     "); --allow-gaps goes on with the frames that remain");
+  }
+  gaps_.push_back(gap);
 }
 
 }  // namespace softbench::vision

@@ -1,5 +1,6 @@
 #include "vision/video_decoder.h"
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -115,8 +116,18 @@ bool VideoDecoder::Read(cv::Mat* bgr) {
     if (rc < 0 && rc != AVERROR(EAGAIN)) fail(AvError(rc));
   }
 
-  // Convert with the frame's own size and format (never the stream header's, which may disagree).
+  // The frame's place in the stream, from its timestamp: frame_index = (t - start) · rate.
   const AVFrame& f = *av_->frame;
+  const AVStream* stream = av_->format->streams[av_->stream];
+  const AVRational rate = stream->avg_frame_rate.num > 0 ? stream->avg_frame_rate : stream->r_frame_rate;
+  frame_index_ = -1;
+  if (f.best_effort_timestamp != AV_NOPTS_VALUE && rate.num > 0 && rate.den > 0 && stream->time_base.den > 0) {
+    const int64_t start = stream->start_time != AV_NOPTS_VALUE ? stream->start_time : 0;
+    const double index = double(f.best_effort_timestamp - start) * av_q2d(stream->time_base) * av_q2d(rate);
+    if (std::isfinite(index) && index >= 0 && index < 1e9) frame_index_ = std::llround(index);
+  }
+
+  // Convert with the frame's own size and format (never the stream header's, which may disagree).
   const int64_t width = f.width, height = f.height;
   if (width <= 0 || height <= 0 || width * height > kMaxVideoPixels) {
     av_frame_unref(av_->frame);

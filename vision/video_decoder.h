@@ -4,6 +4,7 @@
 // MPEG-4 streams (heap overflow found by tests/fuzz/fuzz_video; reproducer in
 // tests/fuzz/third_party/). Here every decoded frame's size and pixel format are checked before it
 // is converted into a buffer this class allocates, and decoding is single-threaded (deterministic).
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 
@@ -30,6 +31,9 @@ class VideoDecoder {
 
   // The container's frame count; -1 when it does not say or says something absurd.
   int frame_count() const { return frame_count_; }
+  // Where the frame Read returned last sits in the stream, in frames from its start (its timestamp
+  // times the frame rate); -1 when the stream gives no timestamp or rate. A jump says frames were lost.
+  int64_t frame_index() const { return frame_index_; }
 
  private:
   struct Av;  // FFmpeg state, kept out of this header
@@ -37,6 +41,7 @@ class VideoDecoder {
   std::filesystem::path path_;
   int frame_count_ = -1;
   int frames_decoded_ = 0;
+  int64_t frame_index_ = -1;
 };
 
 }  // namespace softbench::vision

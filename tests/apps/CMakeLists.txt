@@ -27,6 +27,12 @@ if(SOFTBENCH_BUILD_SIM)
   # Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
   softbench_add_program_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
+  # Real recordings: import (folder, video, damaged video), then track, train and predict on one.
+  softbench_add_program_test(apps_import_cli_test SOURCES import_cli_test.cc
+    LIBS softbench::common softbench::dataset nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  # Integrity: manifest.sha256, verify, a damaged --resume, a damaged sweep job.
+  softbench_add_program_test(apps_verify_cli_test SOURCES verify_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json)
   softbench_add_program_test(apps_fault_cli_test SOURCES fault_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
   # regress through the real program: bad suite/baseline files, determinism, a worsened tracker (~1 min).

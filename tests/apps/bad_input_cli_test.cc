@@ -19,6 +19,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "common/atomic_output.h"
 #include "dataset/dataset.h"
@@ -312,6 +313,114 @@ fs::path MakeValidDataset() {
   return ds;
 }
 
+// The rows of the doc's second table, "Recordings and integrity" (import, verify, truth-needing
+// commands on a recording, frame counts that disagree), kept apart from the first table's.
+
+// $T/frames (the valid dataset's frames) and $T/s.csv (its sensor rows as a hand logs them).
+void WriteRecordingInputs(const fs::path& t, const fs::path& ds, int rows = 24) {
+  fs::create_directories(t / "frames");
+  for (int f = 0; f < 24; ++f) fs::copy_file(dataset::DatasetPaths{ds}.Frame(f), t / "frames" / ("f" + std::to_string(f) + ".png"));
+  std::istringstream in(ReadFile(ds / "sensors.csv"));
+  std::string line, csv;
+  std::getline(in, line);
+  csv = line + "\n";
+  for (int r = 0; r < rows && std::getline(in, line); ++r) csv += line + "\n";
+  Write(t / "s.csv", csv);
+}
+
+// $T/rec: the valid dataset imported as a recording (no truth/).
+void MakeRecording(const fs::path& t, const fs::path& ds) {
+  WriteRecordingInputs(t, ds);
+  const ProgramRun r = Softbench("import " + (t / "frames").string() + " --sensors " + (t / "s.csv").string() +
+                                     " --fps 30 --out " + (t / "rec").string(), t);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+}
+
+// An MJPEG AVI of the valid dataset's frames, cut to 2/3 of its bytes (it lost its last frames).
+void WriteCutVideo(const fs::path& t, const fs::path& ds) {
+  const fs::path clip = t / "cut.avi";
+  cv::VideoWriter writer(clip.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, {160, 120});
+  for (int f = 0; f < 24; ++f) writer.write(cv::imread(dataset::DatasetPaths{ds}.Frame(f).string()));
+  writer.release();
+  fs::resize_file(clip, fs::file_size(clip) * 2 / 3);
+}
+
+const std::map<std::string, Fixture>& RecordingFixtures() {
+  static const std::map<std::string, Fixture> fixtures = {
+      {"import-missing-sensor-column",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         Edit(t / "s.csv", ",f3\n", ",f4\n");
+       }},
+      {"import-nan-sensor",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         EditRows(t / "s.csv", [](int r, const std::string& line) { return r == 1 ? ReplaceLastCell(line, "nan") : line; });
+       }},
+      {"import-frame-column-gap",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         EditRows(t / "s.csv", [](int r, const std::string& line) {
+           return r == 2 ? std::regex_replace(line, std::regex("^2,"), "5,") : line;
+         });
+       }},
+      {"import-row-count", [](const fs::path& t, const fs::path& ds) { WriteRecordingInputs(t, ds, 23); }},
+      {"import-fps-zero", [](const fs::path& t, const fs::path& ds) { WriteRecordingInputs(t, ds); }},
+      {"import-a-dataset", [](const fs::path& t, const fs::path& ds) { WriteRecordingInputs(t, ds); }},
+      {"import-cut-video",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         WriteCutVideo(t, ds);
+       }},
+      {"track-cut-video", [](const fs::path& t, const fs::path& ds) { WriteCutVideo(t, ds); }},
+      {"eval-recording", MakeRecording},
+      {"check-recording", MakeRecording},
+      {"sheet-recording", MakeRecording},
+      {"compare-recording-model",
+       [](const fs::path& t, const fs::path& ds) {
+         MakeRecording(t, ds);
+         const ProgramRun r = Softbench("train " + (t / "rec").string() + " --track " + (ds / "track.csv").string() +
+                                            " --hidden 2 --epochs 1 --out " + (t / "m.json").string(), t);
+         EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+       }},
+      {"long-track",
+       [](const fs::path& t, const fs::path& ds) {
+         std::string text = ReadFile(ds / "track.csv");
+         std::istringstream in(text);
+         std::string line;
+         while (std::getline(in, line)) {
+           if (line.rfind("23,", 0) == 0) text += "24" + line.substr(2) + "\n";
+         }
+         Write(t / "track.csv", text);
+       }},
+      {"frames-beyond-frame-count",
+       [](const fs::path& t, const fs::path& ds) {
+         Write(CopyDataset(ds, t) / "frames" / "000024.png", FirstFrame(ds));
+       }},
+      {"verify-no-manifest", [](const fs::path& t, const fs::path& ds) { fs::remove(CopyDataset(ds, t) / "manifest.sha256"); }},
+      {"verify-malformed-manifest",
+       [](const fs::path& t, const fs::path& ds) { Write(CopyDataset(ds, t) / "manifest.sha256", "00  frames/000000.png\n"); }},
+      {"verify-damaged-frame",
+       [](const fs::path& t, const fs::path& ds) {
+         const fs::path frame = dataset::DatasetPaths{CopyDataset(ds, t)}.Frame(5);
+         std::string bytes = ReadFile(frame);
+         bytes[bytes.size() / 2] ^= 0x5a;
+         Write(frame, bytes);
+       }},
+      {"verify-missing-frame", [](const fs::path& t, const fs::path& ds) { fs::remove(dataset::DatasetPaths{CopyDataset(ds, t)}.Frame(3)); }},
+  };
+  return fixtures;
+}
+
+// A row's fixture from either table; nullptr when there is none.
+const Fixture* FindFixture(const std::string& id) {
+  for (const auto* table : {&Fixtures(), &RecordingFixtures()}) {
+    const auto it = table->find(id);
+    if (it != table->end()) return &it->second;
+  }
+  return nullptr;
+}
+
 TEST(BadInputCliTest, EveryRowOfTheDocGetsItsError) {
   const fs::path doc = fs::path(SOFTBENCH_SOURCE_DIR) / "docs" / "bad-input.md";
   const std::vector<Row> rows = ReadTable(doc);
@@ -325,14 +434,14 @@ TEST(BadInputCliTest, EveryRowOfTheDocGetsItsError) {
   for (const Row& row : rows) {
     SCOPED_TRACE("docs/bad-input.md row " + std::to_string(row.number) + " (" + row.id + ")");
     EXPECT_TRUE(seen.insert(row.id).second) << "case used twice";
-    const auto fixture = Fixtures().find(row.id);
-    if (fixture == Fixtures().end()) {
+    const Fixture* fixture = FindFixture(row.id);
+    if (fixture == nullptr) {
       ADD_FAILURE() << "no fixture for case " << row.id;
       continue;
     }
     const fs::path t = Root() / row.id;
     fs::create_directories(t);
-    if (fixture->second) fixture->second(t, ds);
+    if (*fixture) (*fixture)(t, ds);
     const fs::path logs = Root() / "logs" / row.id;
     fs::create_directories(logs);
     std::string args = Expand(row.command, t, ds);
@@ -354,7 +463,9 @@ TEST(BadInputCliTest, EveryRowOfTheDocGetsItsError) {
     for (std::string line; std::getline(lines, line);) error_lines += line.rfind("error: ", 0) == 0;
     EXPECT_EQ(error_lines, 1) << r.stderr_text;
   }
-  for (const auto& [id, fixture] : Fixtures()) EXPECT_TRUE(seen.count(id)) << "fixture " << id << " has no row";
+  for (const auto* table : {&Fixtures(), &RecordingFixtures()}) {
+    for (const auto& [id, fixture] : *table) EXPECT_TRUE(seen.count(id)) << "fixture " << id << " has no row";
+  }
   if (!::testing::Test::HasFailure()) fs::remove_all(Root());
 }
 

@@ -1,2 +1,4 @@
 softbench_add_test(dataset_test SOURCES dataset_test.cc LIBS softbench::dataset)
 softbench_add_test(dataset_truth_checks_test SOURCES truth_checks_test.cc LIBS softbench::dataset ${OpenCV_LIBS})
+softbench_add_test(dataset_manifest_test SOURCES manifest_test.cc LIBS softbench::dataset)
+softbench_add_test(dataset_recorded_sensors_test SOURCES recorded_sensors_test.cc LIBS softbench::dataset)

@@ -45,6 +45,34 @@ TEST(FrameSourceTest, StreamsAnImageFolderInNameOrder) {
   EXPECT_FALSE(src.Read(&f));
 }
 
+TEST(FrameSourceTest, SortsNamesInNaturalOrder) {
+  EXPECT_TRUE(NaturalLess("frame2.png", "frame10.png"));
+  EXPECT_FALSE(NaturalLess("frame10.png", "frame2.png"));
+  EXPECT_TRUE(NaturalLess("frame000009.png", "frame000010.png"));  // zero-padded names keep their order
+  EXPECT_TRUE(NaturalLess("a9", "b1"));
+  EXPECT_TRUE(NaturalLess("take1_f2", "take1_f10"));
+  EXPECT_TRUE(NaturalLess("take2_f1", "take10_f1"));
+  EXPECT_TRUE(NaturalLess("f01", "f1"));  // equal numbers: more leading zeros first, so the order is total
+  EXPECT_FALSE(NaturalLess("f1", "f01"));
+  EXPECT_FALSE(NaturalLess("f1", "f1"));
+  EXPECT_TRUE(NaturalLess("f1", "f1a"));
+}
+
+TEST(FrameSourceTest, StreamsAnUnpaddedImageFolderInNaturalOrder) {
+  const fs::path d = FreshDir("natural");
+  for (int i = 0; i < 12; ++i) {
+    cv::imwrite((d / ("frame" + std::to_string(i) + ".png")).string(), cv::Mat(4, 6, CV_8UC3, cv::Scalar(0, 0, 10 * i)));
+  }
+  FrameSource src(d);
+  cv::Mat f;
+  for (int i = 0; i < 12; ++i) {
+    ASSERT_TRUE(src.Read(&f));
+    EXPECT_EQ(f.at<cv::Vec3b>(0, 0)[2], 10 * i) << "frame " << i;
+  }
+  EXPECT_FALSE(src.Read(&f));
+  EXPECT_TRUE(src.gaps().empty());
+}
+
 TEST(FrameSourceTest, ReadsADatasetFolderByItsFrameCount) {
   const fs::path d = testing::MakeEllipseDataset("source", 5);
   FrameSource src(d);

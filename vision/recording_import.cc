@@ -1,0 +1,100 @@
+#include "vision/recording_import.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/atomic_output.h"
+#include "common/content_hash.h"
+#include "common/csv.h"
+#include "common/error.h"
+#include "common/version.h"
+#include "dataset/manifest.h"
+#include "dataset/recorded_sensors.h"
+
+namespace softbench::vision {
+namespace fs = std::filesystem;
+namespace {
+
+// Writes `image` as an 8-bit RGB PNG (generate's settings) and returns the SHA-256 of its bytes.
+std::string WriteFrame(const fs::path& path, const cv::Mat& image) {
+  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3};
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes, kParams)) throw InputError(path.string() + ": cannot encode image");
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw InputError(path.string() + ": cannot write image");
+  Sha256 h;
+  h.Update(bytes.data(), bytes.size());
+  return h.HexDigest();
+}
+
+}  // namespace
+
+ImportSummary ImportRecording(const ImportOptions& o) {
+  if (!std::isfinite(o.fps) || o.fps <= 0) {
+    throw InputError("fps = " + FormatCsvNumber(o.fps) + ", expected a finite number > 0");
+  }
+  // Inputs first, before anything is written.
+  FrameSource source(o.input, FrameSourceOptions{o.allow_gaps});
+  if (source.kind() == InputKind::kDataset) {
+    throw InputError(o.input.string() + ": is a dataset already (it has a dataset.json); import takes a "
+                     "video or a folder of images");
+  }
+  const std::vector<dataset::SensorSample> rows = dataset::ReadRecordedSensors(o.sensors, o.fps);
+  auto count_mismatch = [&](int frames) {
+    return InputError(o.sensors.string() + " has " + std::to_string(rows.size()) + " rows, " + o.input.string() +
+                      " has " + std::to_string(frames) + " frames (one sensor row per frame, docs/dataset.md)");
+  };
+  if (source.kind() == InputKind::kImageFolder && source.frame_count() != static_cast<int>(rows.size())) {
+    throw count_mismatch(source.frame_count());
+  }
+
+  AtomicOutputDir out(o.out, o.force);
+  const dataset::DatasetPaths paths{out.staging()};
+  fs::create_directories(out.staging() / "frames");
+  std::string manifest;
+  std::vector<dataset::SensorSample> sensors;  // the rows of the frames kept, renumbered
+  ImportSummary summary;
+  cv::Mat frame;
+  while (source.Read(&frame)) {
+    const int f = summary.frames++;
+    const int row = source.source_frame();
+    if (row >= static_cast<int>(rows.size())) throw count_mismatch(row + 1);
+    manifest += dataset::ManifestLine("frames/" + dataset::FrameFileName(f), WriteFrame(paths.Frame(f), frame));
+    dataset::SensorSample s = rows[row];
+    s.frame = f;  // time_s stays as recorded: a lost frame shows as a longer step
+    sensors.push_back(s);
+  }
+  // The input's whole length, lost frames included, is what the CSV must match.
+  int input_frames = summary.frames;
+  for (const FrameGap& g : source.gaps()) input_frames += g.count;
+  if (input_frames != static_cast<int>(rows.size())) throw count_mismatch(input_frames);
+  summary.width = frame.cols;
+  summary.height = frame.rows;
+  summary.gaps = source.gaps();
+
+  dataset::DatasetInfo info;
+  fs::path name = o.input.lexically_normal();  // "rec/" names the folder rec
+  if (name.filename().empty()) name = name.parent_path();
+  info.scene = name.filename().string();  // a free label for a recording: where it came from
+  info.object = !o.object.empty() ? o.object : name.stem().string();
+  info.fps = o.fps;
+  info.width = summary.width;
+  info.height = summary.height;
+  info.frame_count = summary.frames;
+  info.has_truth = false;
+  info.software_version = kSoftwareVersion;
+  info.Validate(o.out.string() + "/dataset.json");
+  WriteFileAtomically(paths.Sensors(), dataset::SensorsToCsv(sensors));
+  WriteFileAtomically(paths.Info(), dataset::InfoToJson(info));
+  manifest += dataset::ManifestLine("sensors.csv", dataset::Sha256OfFile(paths.Sensors()));
+  manifest += dataset::ManifestLine("dataset.json", dataset::Sha256OfFile(paths.Info()));
+  WriteFileAtomically(out.staging() / dataset::kManifestFile, manifest);
+  out.Commit();
+  return summary;
+}
+
+}  // namespace softbench::vision
