@@ -90,6 +90,7 @@ bool NaturalLess(const std::string& a, const std::string& b) {
 }
 
 std::string GapText(const FrameGap& gap) {
+  if (gap.count == 0) return "an unknown number of frames";
   if (gap.count == 1) return "frame " + std::to_string(gap.first);
   return "frames " + std::to_string(gap.first) + ".." + std::to_string(gap.first + gap.count - 1);
 }
@@ -155,12 +156,20 @@ bool FrameSource::Read(cv::Mat* bgr) {
   if (kind_ == InputKind::kVideo) {
     if (ended_ || !video_->Read(bgr)) {
       if (next_ == 0) throw InputError(input_.string() + ": no frame could be read from the video");
-      // A cut file ends early: the container still declares how many frames it had.
+      // A cut file ends early: the container still declares how many frames it had. Without that
+      // count, a read error or refused packets still say that frames were lost, if not how many.
       const int seen = source_frame_ + 1;
-      if (!std::exchange(ended_, true) && frame_count_ > seen) {
-        NoteGap(seen, frame_count_ - seen,
-                "the video ends after frame " + std::to_string(seen - 1) + " but declares " +
-                    std::to_string(frame_count_) + " frames");
+      if (!std::exchange(ended_, true)) {
+        const std::string error = video_->damage().empty() ? "" : " (read error: " + video_->damage() + ")";
+        if (frame_count_ > seen) {
+          NoteGap(seen, frame_count_ - seen,
+                  "the video ends after frame " + std::to_string(seen - 1) + " but declares " +
+                      std::to_string(frame_count_) + " frames" + error);
+        } else if (!error.empty()) {
+          NoteGap(seen, 0, "the stream breaks off after frame " + std::to_string(seen - 1) + error);
+        } else if (gaps_.empty() && video_->skipped_packets() > 0) {
+          NoteGap(seen, 0, std::to_string(video_->skipped_packets()) + " packet(s) could not be decoded");
+        }
       }
       return false;
     }

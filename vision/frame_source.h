@@ -20,13 +20,14 @@ namespace softbench::vision {
 enum class InputKind { kDataset, kImageFolder, kVideo };
 
 // Frames a damaged video lost: `count` frames from frame `first` on (numbers of the video's own frame
-// sequence, from its timestamps and declared frame count).
+// sequence, from its timestamps and declared frame count). count 0: frames were lost (a read error,
+// undecodable packets) but neither the timestamps nor the container say how many.
 struct FrameGap {
   int first = 0;
   int count = 0;
 };
 
-// "frames 10..14" or "frame 7", for messages.
+// "frames 10..14", "frame 7" or "an unknown number of frames", for messages.
 std::string GapText(const FrameGap& gap);
 
 // True when `a` sorts before `b` in natural order: digit runs compare as numbers ("f2" < "f10"),

@@ -69,9 +69,22 @@ ImportSummary ImportRecording(const ImportOptions& o) {
     sensors.push_back(s);
   }
   // The input's whole length, lost frames included, is what the CSV must match.
-  int input_frames = summary.frames;
-  for (const FrameGap& g : source.gaps()) input_frames += g.count;
-  if (input_frames != static_cast<int>(rows.size())) throw count_mismatch(input_frames);
+  int input_frames = source.source_frame() + 1;
+  bool open_end = false;  // frames lost at the end, number unknown (a read error, no declared count)
+  for (const FrameGap& g : source.gaps()) {
+    if (g.count > 0 && g.first >= input_frames) input_frames = g.first + g.count;
+    if (g.count == 0) {
+      // Lost at an unknown place, the rows after it cannot be matched to frames; at the end, they can.
+      if (g.first < input_frames) {
+        throw InputError(o.input.string() + ": damaged video, frames lost at unknown places; the rows of " +
+                         o.sensors.string() + " cannot be matched to the frames that remain");
+      }
+      open_end = true;
+    }
+  }
+  if (open_end ? static_cast<int>(rows.size()) < input_frames : input_frames != static_cast<int>(rows.size())) {
+    throw count_mismatch(input_frames);
+  }
   summary.width = frame.cols;
   summary.height = frame.rows;
   summary.gaps = source.gaps();

@@ -1,8 +1,11 @@
 #include "vision/video_decoder.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern "C" {
@@ -25,6 +28,18 @@ std::string AvError(int code) {
   return text;
 }
 
+// A packet that starts at an index entry (within a chunk header's few bytes: AVI's index points at
+// the chunk's header, the packet at its data) takes that entry's timestamp.
+void RestampFromIndex(const std::vector<std::pair<int64_t, int64_t>>& index, AVPacket* packet) {
+  constexpr int64_t kMaxHeaderBytes = 16;
+  if (index.empty() || packet->pos < 0) return;
+  auto it = std::upper_bound(index.begin(), index.end(), std::pair<int64_t, int64_t>{packet->pos, INT64_MAX});
+  if (it == index.begin()) return;
+  --it;
+  if (packet->pos - it->first > kMaxHeaderBytes) return;
+  packet->pts = packet->dts = it->second;
+}
+
 }  // namespace
 
 struct VideoDecoder::Av {
@@ -35,6 +50,8 @@ struct VideoDecoder::Av {
   SwsContext* scaler = nullptr;
   int stream = -1;
   bool draining = false;  // end of file: the decoder is giving out the frames it still holds
+  // The container's index of the stream (byte position -> timestamp), sorted by position.
+  std::vector<std::pair<int64_t, int64_t>> index;
 
   ~Av() {
     sws_freeContext(scaler);
@@ -86,6 +103,14 @@ VideoDecoder::VideoDecoder(const std::filesystem::path& path) : av_(std::make_un
   av_->packet = av_packet_alloc();
   av_->frame = av_frame_alloc();
   if (av_->packet == nullptr || av_->frame == nullptr) fail("out of memory");
+  // The container's index says where each frame's packet lies: a demuxer that resyncs past damaged
+  // bytes numbers the packets after it as if nothing were lost, the index does not.
+  AVStream* indexed = av_->format->streams[av_->stream];
+  for (int i = 0, n = avformat_index_get_entries_count(indexed); i < n; ++i) {
+    const AVIndexEntry* e = avformat_index_get_entry(indexed, i);
+    if (e != nullptr && e->pos >= 0) av_->index.emplace_back(e->pos, e->timestamp);
+  }
+  std::sort(av_->index.begin(), av_->index.end());
   // The container's claim, which a corrupt header can make anything: unknown unless sane.
   if (stream->nb_frames > 0 && stream->nb_frames <= dataset::kMaxFrameCount) {
     frame_count_ = static_cast<int>(stream->nb_frames);
@@ -97,23 +122,39 @@ VideoDecoder::~VideoDecoder() = default;
 bool VideoDecoder::Read(cv::Mat* bgr) {
   const std::string where = "frame " + std::to_string(frames_decoded_) + " (" + path_.string() + ")";
   auto fail = [&](const std::string& why) { throw InputError(where + ": cannot decode the video (" + why + ")"); };
+  // Corrupt data is skipped rather than fatal, so the frames after it are read and the loss can be
+  // reported by frame number; a decoder that only ever fails still ends (kMaxConsecutiveErrors).
+  constexpr int kMaxConsecutiveErrors = 1000;
+  int errors = 0;
+  auto skip = [&](int rc) {
+    ++skipped_packets_;
+    if (++errors > kMaxConsecutiveErrors) fail(AvError(rc));
+  };
   for (;;) {
     int rc = avcodec_receive_frame(av_->codec, av_->frame);
     if (rc == AVERROR_EOF) return false;
     if (rc == 0) break;
-    if (rc != AVERROR(EAGAIN) || av_->draining) fail(AvError(rc));
+    if (rc != AVERROR(EAGAIN)) {
+      skip(rc);  // this frame did not decode
+      continue;
+    }
+    if (av_->draining) fail(AvError(rc));
     // The decoder wants more input: the next packet of our stream, or the end-of-stream flush.
     rc = av_read_frame(av_->format, av_->packet);
-    if (rc == AVERROR_EOF) {
+    if (rc < 0) {
+      // The end of the file, or a read error (a cut or damaged file): either way nothing more comes.
+      if (rc != AVERROR_EOF) damage_ = AvError(rc);
       av_->draining = true;
       rc = avcodec_send_packet(av_->codec, nullptr);
       if (rc < 0 && rc != AVERROR_EOF) fail(AvError(rc));
       continue;
     }
-    if (rc < 0) fail(AvError(rc));
-    if (av_->packet->stream_index == av_->stream) rc = avcodec_send_packet(av_->codec, av_->packet);
+    if (av_->packet->stream_index == av_->stream) {
+      RestampFromIndex(av_->index, av_->packet);
+      rc = avcodec_send_packet(av_->codec, av_->packet);
+    }
     av_packet_unref(av_->packet);
-    if (rc < 0 && rc != AVERROR(EAGAIN)) fail(AvError(rc));
+    if (rc < 0 && rc != AVERROR(EAGAIN)) skip(rc);  // a packet that does not decode
   }
 
   // The frame's place in the stream, from its timestamp: frame_index = (t - start) · rate.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -26,8 +27,16 @@ class VideoDecoder {
   VideoDecoder& operator=(const VideoDecoder&) = delete;
 
   // Decodes the next frame into `bgr` (8-bit BGR); false after the last one. Throws InputError naming
-  // the file and the frame when the stream cannot be decoded or a frame's size is out of range.
+  // the file and the frame when a frame's size is out of range or its pixels cannot be converted. A
+  // damaged stream is read as far as it goes: packets that do not decode are skipped (counted in
+  // skipped_packets(); their frames show as a jump in frame_index()), and a read error ends the
+  // stream early (said in damage()). FrameSource turns both into an error naming the lost frames.
   bool Read(cv::Mat* bgr);
+
+  // Why the stream ended before the end of the file ("" when it did not): the read error's text.
+  const std::string& damage() const { return damage_; }
+  // Packets of the video stream the decoder refused (corrupt data).
+  int skipped_packets() const { return skipped_packets_; }
 
   // The container's frame count; -1 when it does not say or says something absurd.
   int frame_count() const { return frame_count_; }
@@ -42,6 +51,8 @@ class VideoDecoder {
   int frame_count_ = -1;
   int frames_decoded_ = 0;
   int64_t frame_index_ = -1;
+  std::string damage_;
+  int skipped_packets_ = 0;
 };
 
 }  // namespace softbench::vision

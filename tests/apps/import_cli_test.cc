@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <regex>
 #include <sstream>
 
 #include "common/atomic_output.h"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-constexpr int kFrames = 24;
+constexpr int kFrames = 60;  // two squeezes of round_ball begin: the tracked contour moves
 
 fs::path Scratch(const std::string& name) { return ScratchPath("softbench_import_cli_", name); }
 
@@ -94,7 +95,7 @@ TEST_F(ImportCliTest, AFolderImportsInNaturalOrderThenTracksTrainsAndPredicts) {
   CliRun r = Softbench("import " + frames.string() + " --sensors " + SensorCsv("s.csv").string() +
                        " --fps 30 --object ball --out " + rec.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr(rec.string() + ": 24 frames 160x120 at 30 fps, recording without truth/"));
+  EXPECT_THAT(r.output, HasSubstr(rec.string() + ": 60 frames 160x120 at 30 fps, recording without truth/"));
 
   // The dataset layout without truth/; frame 10 is the camera's frame10 (not frame2's neighbour in a
   // name sort): re-encoded with generate's settings from the same pixels, it has the same bytes.
@@ -107,7 +108,8 @@ TEST_F(ImportCliTest, AFolderImportsInNaturalOrderThenTracksTrainsAndPredicts) {
     EXPECT_EQ(ReadFile(dataset::DatasetPaths{rec}.Frame(f)), ReadFile(dataset::DatasetPaths{Simulated()}.Frame(f))) << f;
   }
   const auto sensors = dataset::ReadSensors(rec / "sensors.csv", kFrames);
-  EXPECT_DOUBLE_EQ(sensors[10].time_s, 10 / 30.0);
+  constexpr double kCsvDigits = 1e-9;  // CSV numbers keep 9 significant digits (docs/dataset.md)
+  EXPECT_NEAR(sensors[10].time_s, 10 / 30.0, kCsvDigits);
   EXPECT_EQ(sensors[10].spread_counts, 0);
   EXPECT_EQ(Softbench("verify " + rec.string()).exit_code, 0);
 
@@ -136,28 +138,28 @@ TEST_F(ImportCliTest, AFolderImportsInNaturalOrderThenTracksTrainsAndPredicts) {
 }
 
 TEST_F(ImportCliTest, AnUnpaddedFolderTracksInNaturalOrder) {
-  const fs::path frames = UnpaddedFrames("frames");
-  ASSERT_EQ(Softbench("track " + Simulated().string() + " --out " + Scratch("a.csv").string()).exit_code, 0);
-  ASSERT_EQ(Softbench("track " + frames.string() + " --out " + Scratch("b.csv").string()).exit_code, 0);
-  EXPECT_EQ(ReadFile(Scratch("a.csv")), ReadFile(Scratch("b.csv")));
+  const fs::path frames = UnpaddedFrames("frames"), a = Scratch("a.csv"), b = Scratch("b.csv");
+  ASSERT_EQ(Softbench("track " + Simulated().string() + " --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(Softbench("track " + frames.string() + " --out " + b.string()).exit_code, 0);
+  EXPECT_EQ(ReadFile(a), ReadFile(b));
 }
 
 TEST_F(ImportCliTest, ASensorCsvOfAnotherLengthIsAnErrorNamingBothInputs) {
   const fs::path frames = UnpaddedFrames("frames"), csv = SensorCsv("s.csv", kFrames - 1), rec = Scratch("rec");
   const CliRun r = Softbench("import " + frames.string() + " --sensors " + csv.string() + " --fps 30 --out " + rec.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.output, "error: " + csv.string() + " has 23 rows, " + frames.string() +
-                          " has 24 frames (one sensor row per frame, docs/dataset.md)\n");
+  EXPECT_EQ(r.output, "error: " + csv.string() + " has " + std::to_string(kFrames - 1) + " rows, " + frames.string() +
+                          " has " + std::to_string(kFrames) + " frames (one sensor row per frame, docs/dataset.md)\n");
   EXPECT_FALSE(fs::exists(rec));
 }
 
 TEST_F(ImportCliTest, AVideoImportsWithOneSensorRowPerFrame) {
-  const fs::path rec = Scratch("rec");
-  const CliRun r = Softbench("import " + Video("clip.avi").string() + " --sensors " + SensorCsv("s.csv").string() +
+  const fs::path rec = Scratch("rec"), clip = Video("clip.avi");
+  const CliRun r = Softbench("import " + clip.string() + " --sensors " + SensorCsv("s.csv").string() +
                              " --fps 30 --out " + rec.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(dataset::ReadInfo(rec / "dataset.json").frame_count, kFrames);
-  EXPECT_EQ(dataset::ReadInfo(rec / "dataset.json").object, "clip");
+  EXPECT_EQ(dataset::ReadInfo(rec / "dataset.json").object, clip.stem().string());  // no --object: the file's name
   EXPECT_EQ(Softbench("track " + rec.string()).exit_code, 0);
 }
 
@@ -171,7 +173,7 @@ TEST_F(ImportCliTest, ADamagedVideoIsAnErrorUnlessGapsAreAllowed) {
   CliRun r = Softbench("track " + clip.string() + " --out " + Scratch("t.csv").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("error: " + clip.string() + ": damaged video, frames "));
-  EXPECT_THAT(r.output, HasSubstr("..23 missing (the video ends after frame "));
+  EXPECT_THAT(r.output, HasSubstr(".." + std::to_string(kFrames - 1) + " missing (the video ends after frame "));
   EXPECT_FALSE(fs::exists(Scratch("t.csv")));
   r = Softbench("import " + clip.string() + " --sensors " + csv.string() + " --fps 30 --out " + rec.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -191,6 +193,33 @@ TEST_F(ImportCliTest, ADamagedVideoIsAnErrorUnlessGapsAreAllowed) {
   r = Softbench("track " + clip.string() + " --allow-gaps --out " + Scratch("t.csv").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("numbers the frames that remain"));
+}
+
+// Bytes zeroed inside the stream: the demuxer resyncs past them and numbers the packets after it as
+// if nothing were lost; the container's index names the frame that was.
+TEST_F(ImportCliTest, AFrameLostInsideAVideoIsNamedAndItsSensorRowLeftOut) {
+  const fs::path clip = Video("mid.avi"), csv = SensorCsv("s.csv"), rec = Scratch("rec");
+  std::string bytes = ReadFile(clip);
+  std::fill(bytes.begin() + bytes.size() * 2 / 5, bytes.begin() + bytes.size() * 2 / 5 + 3000, '\0');
+  WriteFileAtomically(clip, bytes);
+  CliRun r = Softbench("import " + clip.string() + " --sensors " + csv.string() + " --fps 30 --out " + rec.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("damaged video, frame ([0-9]+) missing \\(decoding jumped from "
+                                                        "frame ([0-9]+) to frame ([0-9]+)\\)")))
+      << r.output;
+  const int lost = std::stoi(m[1]);
+  EXPECT_GT(lost, 0);
+  EXPECT_LT(lost, kFrames - 1);
+  r = Softbench("import " + clip.string() + " --sensors " + csv.string() + " --fps 30 --allow-gaps --out " + rec.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto sensors = dataset::ReadSensors(rec / "sensors.csv", kFrames - 1);
+  const auto original = dataset::ReadSensors(dataset::DatasetPaths{Simulated()}.Sensors(), kFrames);
+  for (int f = 0; f < kFrames - 1; ++f) {
+    const int source = f < lost ? f : f + 1;  // the rows after the lost frame move up by one
+    EXPECT_EQ(sensors[f].finger_counts, original[source].finger_counts) << f;
+    EXPECT_EQ(sensors[f].strain_counts, original[source].strain_counts) << f;
+  }
 }
 
 }  // namespace
