@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 
 #include "common/atomic_output.h"
@@ -16,6 +15,7 @@
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/manifest.h"
+#include "dataset/png_writer.h"
 #include "sim/mujoco_errors.h"
 #include "sim/simulator.h"
 
@@ -26,33 +26,6 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kCheckpointFile = "resume.json";  // inside the staging folder only
-
-// Encodes to memory, writes the bytes and returns their SHA-256 for the manifest (hashing what was
-// encoded costs no second read).
-std::string WritePng(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes, params)) throw InputError(path.string() + ": cannot encode image");
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write image");
-  Sha256 h;
-  h.Update(bytes.data(), bytes.size());
-  return h.HexDigest();
-}
-
-// Fixed compression settings keep the bytes identical from run to run.
-std::string WriteFramePng(const fs::path& path, const cv::Mat& image) {
-  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  return WritePng(path, image, kParams);
-}
-
-// Masks hold only 0 and 255: a 1-bit PNG (read back as 0/255 by any PNG reader) encodes 8x faster
-// than an 8-bit one and takes half the space.
-std::string WriteMaskPng(const fs::path& path, const cv::Mat& mask) {
-  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3, cv::IMWRITE_PNG_BILEVEL, 1};
-  return WritePng(path, mask, kParams);
-}
 
 // One CSV line of numbers, with its newline.
 std::string FormatRow(std::initializer_list<double> values) {
@@ -319,9 +292,11 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   while (sim.Next(&rec)) {
     const int f = rec.frame;
     const std::string name = dataset::FrameFileName(f);
-    manifest.Line(dataset::ManifestLine("frames/" + name, WriteFramePng(paths.Frame(f), rec.image)));
-    manifest.Line(dataset::ManifestLine("truth/mask/" + name, WriteMaskPng(paths.Mask(f), rec.mask)));
-    manifest.Line(dataset::ManifestLine("truth/silhouette/" + name, WriteMaskPng(paths.Silhouette(f), rec.silhouette)));
+    using dataset::PngKind;
+    manifest.Line(dataset::ManifestLine("frames/" + name, WriteDatasetPng(paths.Frame(f), rec.image, PngKind::kFrame)));
+    manifest.Line(dataset::ManifestLine("truth/mask/" + name, WriteDatasetPng(paths.Mask(f), rec.mask, PngKind::kMask)));
+    manifest.Line(dataset::ManifestLine("truth/silhouette/" + name,
+                                        WriteDatasetPng(paths.Silhouette(f), rec.silhouette, PngKind::kMask)));
     sensors.Line(SensorRow(rec.sensors));
     for (const dataset::Point2& p : rec.contour) contours.Row({double(f), p.x, p.y});
     for (const dataset::LabeledPoint& m : rec.markers) {
@@ -344,10 +319,10 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   WriteFileAtomically(paths.State(), dataset::StateToCsv(states));
   dataset::DatasetInfo info = sim.Info();
   info.seed = options.seed;
-  // The checkpoint goes and dataset.json comes last: its presence marks the run complete.
+  // The checkpoint goes, then dataset.json and the manifest's last lines (the staging folder becomes
+  // the dataset only at Commit, so a run killed before it is never taken for a complete one).
   fs::remove(out.staging() / kCheckpointFile, ec);
   WriteFileAtomically(paths.Info(), dataset::InfoToJson(info));
-  // Then the manifest's last lines: the whole files, dataset.json last.
   for (const auto& [file, header] : StreamedCsvs()) {
     manifest.Line(dataset::ManifestLine(file, dataset::Sha256OfFile(out.staging() / file)));
   }

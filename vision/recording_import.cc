@@ -1,37 +1,17 @@
 #include "vision/recording_import.h"
 
 #include <cmath>
-#include <fstream>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "common/atomic_output.h"
-#include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
 #include "common/version.h"
 #include "dataset/manifest.h"
+#include "dataset/png_writer.h"
 #include "dataset/recorded_sensors.h"
 
 namespace softbench::vision {
 namespace fs = std::filesystem;
-namespace {
-
-// Writes `image` as an 8-bit RGB PNG (generate's settings) and returns the SHA-256 of its bytes.
-std::string WriteFrame(const fs::path& path, const cv::Mat& image) {
-  static const std::vector<int> kParams = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes, kParams)) throw InputError(path.string() + ": cannot encode image");
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write image");
-  Sha256 h;
-  h.Update(bytes.data(), bytes.size());
-  return h.HexDigest();
-}
-
-}  // namespace
 
 ImportSummary ImportRecording(const ImportOptions& o) {
   if (!std::isfinite(o.fps) || o.fps <= 0) {
@@ -63,7 +43,7 @@ ImportSummary ImportRecording(const ImportOptions& o) {
     const int f = summary.frames++;
     const int row = source.source_frame();
     if (row >= static_cast<int>(rows.size())) throw count_mismatch(row + 1);
-    manifest += dataset::ManifestLine("frames/" + dataset::FrameFileName(f), WriteFrame(paths.Frame(f), frame));
+    manifest += dataset::ManifestLine("frames/" + dataset::FrameFileName(f), dataset::WriteDatasetPng(paths.Frame(f), frame, dataset::PngKind::kFrame));
     dataset::SensorSample s = rows[row];
     s.frame = f;  // time_s stays as recorded: a lost frame shows as a longer step
     sensors.push_back(s);
