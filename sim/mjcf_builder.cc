@@ -89,7 +89,7 @@ std::string SolverMjcf(const Scene& s, const ObjectSpec& o) {
   const int nconmax = 2 * shell + 500;
   std::ostringstream x;
   x << "  <option timestep=\"" << V(s.timestep_s) << "\" solver=\"CG\""
-    << " iterations=\"" << s.solver_iterations << "\" tolerance=\"1e-8\""
+    << " iterations=\"" << s.solver_iterations << "\" tolerance=\"" << V(s.solver_tolerance) << "\""
     << " cone=\"pyramidal\" noslip_iterations=\"0\"/>\n"
     << "  <size njmax=\"" << njmax << "\" nconmax=\"" << nconmax << "\" nstack=\"3000000\"/>\n";
   return x.str();

@@ -202,6 +202,7 @@ void Scene::Validate(const std::string& source) const {
        ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
   need(timestep_s >= 0.0005 && timestep_s <= 0.005, "timestep_s", timestep_s, "in [0.0005, 0.005] s");
   need(solver_iterations >= 10 && solver_iterations <= 200, "solver_iterations", solver_iterations, "in [10, 200]");
+  need(solver_tolerance >= 1e-10 && solver_tolerance <= 1e-3, "solver_tolerance", solver_tolerance, "in [1e-10, 1e-3]");
   if (problems.empty()) return;
   std::string message = source + ": ";
   for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
@@ -236,6 +237,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
   root.Read("description", s.description);
   root.Read("timestep_s", s.timestep_s);
   root.Read("solver_iterations", s.solver_iterations);
+  root.Read("solver_tolerance", s.solver_tolerance);
   {
     FieldReader o = root.Child("object");
     ObjectSpec& x = s.object;

@@ -148,6 +148,9 @@ struct Scene {
   // long_blue_sponge 30 instead of 60 moves the markers by 0.04 px and saves a quarter of the
   // physics time (docs/scenes.md, Speed).
   int solver_iterations = 60;
+  // The solver stops early once a step's cost improves by less than this (relative): most steps of
+  // a settled grasp need far fewer than the iteration cap at 1e-5 (docs/results/speed.md).
+  double solver_tolerance = 1e-8;
 
   // Throws InputError listing every problem, each as "SOURCE: field = value, expected ...".
   void Validate(const std::string& source) const;

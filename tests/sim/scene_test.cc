@@ -97,6 +97,8 @@ TEST(SceneTest, ImpossibleValuesNameTheField) {
               HasSubstr("render.width = 1920, expected 16..640"));
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "solver_iterations": 5, "script": {"cycles": [{"peak_deg": 20}]}})"),
               HasSubstr("solver_iterations = 5, expected in [10, 200]"));
+  EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "solver_tolerance": 0.01, "script": {"cycles": [{"peak_deg": 20}]}})"),
+              HasSubstr("solver_tolerance = 0.01, expected in [1e-10, 1e-3]"));
 }
 
 TEST(SceneTest, TimeConstantsBelowTwoTimestepsAreRejected) {

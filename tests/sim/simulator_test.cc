@@ -142,6 +142,7 @@ TEST(SimulatorTest, PedestalIsNeitherObjectNorHand) {
   EXPECT_THAT(mjcf, ::testing::HasSubstr("name=\"pedestal_plate\""));
   EXPECT_THAT(mjcf, ::testing::HasSubstr("<connect name=\"glue_"));
   EXPECT_THAT(mjcf, ::testing::HasSubstr("iterations=\"60\""));  // the scene's solver_iterations default
+  EXPECT_THAT(mjcf, ::testing::HasSubstr("tolerance=\"1e-08\""));  // and solver_tolerance
   Simulator sim(scene, 1);
   FrameRecord rec;
   ASSERT_TRUE(sim.Next(&rec));
