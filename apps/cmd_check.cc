@@ -4,6 +4,7 @@
 #include "apps/commands.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "dataset/truth_checks.h"
 
 namespace softbench::apps {
@@ -21,6 +22,7 @@ void AddCheckCommand(CLI::App& app) {
   cmd->add_option("--stride", a->stride, "Check every N-th frame's images")->capture_default_str();
   cmd->callback([a] {
     if (a->stride < 1) throw InputError("--stride = " + std::to_string(a->stride) + ", expected >= 1");
+    if (!a->json.empty()) CheckOutputSparesInputs(a->json, dataset::DatasetPaths{a->dataset}.Contents(), "--json");
     const dataset::TruthReport r = dataset::CheckTruth(a->dataset, a->stride);
     std::fputs(r.ToText().c_str(), stdout);
     if (!a->json.empty()) WriteFileAtomically(a->json, r.ToJson());

@@ -20,10 +20,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
+#include "dataset/image_file.h"
 #include "learning/comparison.h"
 #include "learning/contour_resampling.h"
 #include "learning/model_store.h"
@@ -58,14 +61,14 @@ struct CompareFlags {
   std::string out;      // empty: out/compare_SCENE
   std::string json;
   std::string picture;  // empty: OUT/compare.png
-  int64_t seed = -1;    // -1: the training dataset's seed + 1
-  int frames = -1;      // -1: the training dataset's frame count
+  std::optional<uint64_t> seed;  // default: the training dataset's seed + 1
+  std::optional<int> frames;     // default: the training dataset's frame count
   int queries = 300;
   bool force = false;
   bool reuse = false;  // an existing compare dataset of the same scene, seed, size, rate and length is used as is
   bool quiet = false;
   std::string track;       // empty: track the compare run now; else a track.csv of it made beforehand
-  int contour_nodes = -1;  // with --track: its leading contour nodes (-1: the model's, else all)
+  std::optional<int> contour_nodes;  // with --track: its leading contour nodes (default: the model's, else all)
 };
 
 // Unseen force levels (proximal peak angles, deg) from the trained ones: the midpoint between each
@@ -311,13 +314,17 @@ void RunCompare(const CompareFlags& flags) {
   scene.render.width = trained.width;
   scene.render.height = trained.height;
   scene.render.fps = trained.fps;
-  scene.render.frames = flags.frames > 0 ? flags.frames : trained.frame_count;
+  scene.render.frames = flags.frames.value_or(trained.frame_count);
   scene.Validate("scene " + scene.name + " at unseen force levels " + Join(unseen) + " deg");
-  const uint64_t seed = flags.seed >= 0 ? static_cast<uint64_t>(flags.seed) : trained.seed + 1;
+  const uint64_t seed = flags.seed.value_or(trained.seed + 1);
   if (seed == trained.seed) {
     std::fprintf(stderr, "warning: --seed %llu is the training dataset's seed\n", static_cast<unsigned long long>(seed));
   }
   const fs::path out = flags.out.empty() ? fs::path("out") / ("compare_" + scene.name) : fs::path(flags.out);
+  // The model, what it was trained on and the scene are never replaced by the compare run's outputs.
+  std::vector<fs::path> inputs = dataset::DatasetPaths{model.training.dataset}.Contents();
+  inputs.insert(inputs.end(), {flags.model, model.training.track, model.training.grid, *scene_path, flags.track});
+  CheckOutputsSpareInputs({{"--out", out}, {"--json", flags.json}, {"--picture", flags.picture}}, inputs);
   sim::GenerateOptions generate;
   generate.out_dir = out;
   generate.force = flags.force;
@@ -353,19 +360,19 @@ void RunCompare(const CompareFlags& flags) {
   NodePairing pairing;
   const fs::path truth_track = TruthCounterpart(model.training.track, out);
   if (!truth_track.empty()) {
-    track = learning::ReadTrackOrMarkers(truth_track, info.frame_count);
+    track = learning::ReadTrackOrMarkers(truth_track, info.frame_count, dataset::ImageSize{info.width, info.height});
   } else {
     if (flags.track.empty()) {
       track = TrackDataset(out, flags.quiet, &contour_nodes);
     } else {
       // A track of this compare run made beforehand (e.g. by the tracker build that made the training
       // track): read, not re-tracked.
-      track = dataset::ReadTrack(flags.track);
+      track = dataset::ReadTrack(flags.track, -1, dataset::ImageSize{info.width, info.height});
       if (track.frames.size() != static_cast<size_t>(info.frame_count)) {
         throw InputError("--track " + flags.track + " has " + std::to_string(track.frames.size()) +
                          " frames, the compare run " + std::to_string(info.frame_count));
       }
-      contour_nodes = flags.contour_nodes >= 0            ? flags.contour_nodes
+      contour_nodes = flags.contour_nodes                ? *flags.contour_nodes
                       : model.resampling.enabled()        ? model.resampling.contour_nodes
                                                           : track.node_count;
       if (contour_nodes < 3 || contour_nodes > track.node_count) {
@@ -652,7 +659,7 @@ void RunCompare(const CompareFlags& flags) {
                 result.nearest_neighbour.exact_per_query[shown].mean_px);
   const cv::Mat pic = DrawComparison(frame, exact[shown], tracked[shown],
                                      learning::ContourColumn(result.predictions.network, shown), modelled, caption);
-  if (!cv::imwrite(picture.string(), pic)) throw InputError(picture.string() + ": cannot write the picture");
+  dataset::WriteImageFile(picture, pic);
   std::printf("picture: %s (frame %d)\n", picture.string().c_str(), query_frames[shown]);
 
   // 7. The numbers as JSON: ComparisonToJson's object plus where they come from.
@@ -729,7 +736,8 @@ void AddCompareCommand(CLI::App& app) {
   cmd->add_option("--json", flags->json, "Write the numbers as JSON to this file");
   cmd->add_option("--picture", flags->picture, "Fig. 11/12-like picture to write (default: OUT/compare.png)");
   cmd->add_option("--seed", flags->seed, "Seed of the compare run (default: the training dataset's seed + 1)");
-  cmd->add_option("--frames", flags->frames, "Frames to simulate (default: the training dataset's count)");
+  cmd->add_option("--frames", flags->frames, "Frames to simulate (default: the training dataset's count)")
+      ->check(FiniteIn(1, 100000));
   cmd->add_option("--queries", flags->queries, "At most this many squeezing frames are queried")->capture_default_str();
   cmd->add_flag("--force", flags->force, "Replace an existing non-empty --out folder");
   cmd->add_flag("--reuse", flags->reuse,
@@ -741,12 +749,10 @@ void AddCompareCommand(CLI::App& app) {
                   "the tracker that made the training track) instead of tracking it now");
   cmd->add_option("--contour-nodes", flags->contour_nodes,
                   "With --track: its first N nodes lie on the contour, the rest are grid nodes (default: the "
-                  "model's resampling count, else all)");
+                  "model's resampling count, else all)")
+      ->check(FiniteIn(1, 100000));
   cmd->callback([flags] {
     if (flags->queries < 1) throw InputError("--queries = " + std::to_string(flags->queries) + ", expected >= 1");
-    if (flags->frames == 0 || flags->frames < -1) {
-      throw InputError("--frames = " + std::to_string(flags->frames) + ", expected > 0");
-    }
     if (flags->reuse && flags->force) throw InputError("--reuse and --force exclude each other");
     if (!flags->track.empty() && !flags->reuse) {
       throw InputError("--track needs --reuse (a track of a compare run that exists already)");

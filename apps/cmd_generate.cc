@@ -1,12 +1,14 @@
 // softbench generate: simulate a scene (or one shard of a sweep) and write its dataset(s);
 // softbench sweep-merge: check a sweep's datasets and index them (docs/sweeps.md).
 #include <cstdio>
+#include <optional>
 #include <regex>
 
 #include "apps/commands.h"
 #include "apps/stop_signal.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "sim/dataset_writer.h"
 #include "sim/scene.h"
 #include "sim/sweep.h"
@@ -20,16 +22,17 @@ struct GenerateArgs {
   std::string scene = sim::kDefaultScene;
   std::string scenes_dir = sim::DefaultScenesDir().string();
   std::string out;
-  int frames = -1;  // -1: the scene's
+  // Overrides of the scene's values when given; each is validated with the scene (Scene::Validate).
+  std::optional<int> frames;
   std::string size;
-  double fps = -1;  // -1: the scene's
+  std::optional<double> fps;
   uint64_t seed = 1;
   bool force = false;
   bool resume = false;
-  double lighting_drift = -1;
-  double background_change_s = -1;
-  double sensor_noise = -1;
-  double force_level = -1;  // -1: the scene's script.force_scale
+  std::optional<double> lighting_drift;
+  std::optional<double> background_change_s;
+  std::optional<double> sensor_noise;
+  std::optional<double> force_level;  // script.force_scale
   std::string sweep;
   std::string shard;
   bool quiet = false;
@@ -48,11 +51,11 @@ std::string ResumeCommand(const std::vector<std::string>& argv) {
 
 void RunOne(const GenerateArgs& a, const std::string& resume_command) {
   const fs::path scene_file = sim::ResolveScene(a.scene, a.scenes_dir);
-  const std::string scene_text = ReadFile(scene_file);
+  const std::string scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
   sim::Scene scene = sim::ParseScene(scene_text, scene_file.string());
   // Command-line overrides, validated together with the scene.
-  if (a.frames != -1) scene.render.frames = a.frames;
-  if (a.fps != -1) scene.render.fps = a.fps;
+  if (a.frames) scene.render.frames = *a.frames;
+  if (a.fps) scene.render.fps = *a.fps;
   if (!a.size.empty()) {
     std::smatch m;
     if (!std::regex_match(a.size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
@@ -61,17 +64,18 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
     scene.render.width = std::stoi(m[1]);
     scene.render.height = std::stoi(m[2]);
   }
-  if (a.lighting_drift >= 0) scene.lighting.drift_amplitude = a.lighting_drift;
-  if (a.background_change_s >= 0) {
+  if (a.lighting_drift) scene.lighting.drift_amplitude = *a.lighting_drift;
+  if (a.background_change_s) {
     scene.background.change = true;
-    scene.background.change_start_s = a.background_change_s;
+    scene.background.change_start_s = *a.background_change_s;
   }
-  if (a.sensor_noise >= 0) scene.sensors.strain_noise_counts = a.sensor_noise;
-  if (a.force_level != -1) scene.script.force_scale = a.force_level;
+  if (a.sensor_noise) scene.sensors.strain_noise_counts = *a.sensor_noise;
+  if (a.force_level) scene.script.force_scale = *a.force_level;
   scene.Validate("scene " + scene.name + " with command-line options");
 
   sim::GenerateOptions options;
   options.out_dir = a.out.empty() ? fs::path("out") / scene.name : fs::path(a.out);
+  CheckOutputSparesInputs(options.out_dir, {scene_file}, "--out");
   options.force = a.force;
   options.seed = a.seed;
   options.progress = !a.quiet;
@@ -107,6 +111,9 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
 void RunShard(const GenerateArgs& a, const std::string& resume_command) {
   if (a.out.empty()) throw InputError("--sweep needs --out DIR (the sweep folder)");
   const sim::Sweep sweep = sim::LoadSweep(a.sweep, a.scenes_dir);
+  std::vector<fs::path> inputs = {a.sweep};
+  for (const sim::SweepJob& job : sweep.jobs) inputs.push_back(job.scene_file);
+  CheckOutputSparesInputs(a.out, inputs, "--out");
   sim::SweepRunOptions options;
   options.out_dir = a.out;
   options.shard = a.shard.empty() ? sim::Shard{} : sim::ParseShard(a.shard);

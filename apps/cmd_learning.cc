@@ -5,13 +5,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "common/atomic_output.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "learning/contour_model.h"
@@ -93,7 +96,14 @@ void RunTrain(const TrainFlags& flags) {
   options.constant_policy = flags.allow_constant ? learning::ConstantVariablePolicy::kMapToHalf
                                                  : learning::ConstantVariablePolicy::kReject;
   options.Validate();
+  if (flags.out.empty() && !IsSafePathComponent(info.object)) {
+    throw InputError(dataset::DatasetPaths{flags.dataset}.Info().string() + ": object = '" + info.object +
+                     "' cannot name the model file (expected " + kSafePathComponentRule + "); give --out");
+  }
   const fs::path out = flags.out.empty() ? fs::path(info.object + ".json") : fs::path(flags.out);
+  std::vector<fs::path> inputs = dataset::DatasetPaths{flags.dataset}.Contents();
+  inputs.insert(inputs.end(), {track_path, grid_path});
+  CheckOutputSparesInputs(out, inputs, "--out");
 
   // Train with a progress bar showing the current errors.
   ProgressBar bar(flags.epochs, "train");
@@ -161,7 +171,7 @@ struct PredictFlags {
   std::string f;
   std::string csv;
   std::string out;
-  int nodes = -1;
+  std::optional<int> nodes;  // require a model of this node count
 };
 
 // "1200,1300,1250" → three finite numbers, or InputError naming the flag.
@@ -203,6 +213,13 @@ void WarnOutsideTrainingRange(const ContourModel& model, const Eigen::MatrixXd& 
   }
 }
 
+// The frame column of a --csv row: a whole number an int holds (1e30 would not convert).
+int FrameNumber(double v, const std::string& source, size_t row) {
+  if (v >= 0 && v <= 1e9 && v == std::floor(v)) return static_cast<int>(v);
+  throw InputError(source + " line " + std::to_string(row + 2) + ": frame = " + FormatCsvNumber(v) +
+                   ", expected an integer in 0..1000000000");
+}
+
 void RunPredict(const PredictFlags& flags) {
   const bool single = !flags.p.empty() || !flags.f.empty();
   if (single == !flags.csv.empty()) {
@@ -213,6 +230,7 @@ void RunPredict(const PredictFlags& flags) {
                      " is missing (one reading needs both --p P1,P2,P3 and --f F1,F2,F3)");
   }
   // Inputs first, so a malformed flag is reported before the model file is even opened.
+  if (!flags.out.empty()) CheckOutputSparesInputs(flags.out, {flags.model, flags.csv}, "--out");
   Eigen::MatrixXd inputs;
   std::vector<int> frames;
   if (single) {
@@ -232,12 +250,12 @@ void RunPredict(const PredictFlags& flags) {
       for (int v = 0; v < learning::kInputCount; ++v) {
         inputs(v, r) = table.rows[r][table.Column(learning::kInputNames[v], flags.csv)];
       }
-      frames.push_back(frame_column >= 0 ? static_cast<int>(table.rows[r][frame_column])
+      frames.push_back(frame_column >= 0 ? FrameNumber(table.rows[r][frame_column], flags.csv, r)
                                          : static_cast<int>(r));
     }
   }
 
-  const ContourModel model = learning::LoadModel(flags.model, flags.nodes);
+  const ContourModel model = learning::LoadModel(flags.model, flags.nodes.value_or(-1));
   WarnOutsideTrainingRange(model, inputs);
   const Eigen::MatrixXd contours = model.Predict(inputs);
 
@@ -361,7 +379,8 @@ void AddLearningCommands(CLI::App& app) {
                       "frame,node,x,y");
   predict->add_option("--out", predict_flags->out, "Contour CSV to write; default stdout");
   predict->add_option("--nodes", predict_flags->nodes,
-                      "Require a model of this many nodes (e.g. the tracker's node count)");
+                      "Require a model of this many nodes (e.g. the tracker's node count)")
+      ->check(FiniteIn(1, 1e6));
   predict->callback([predict_flags] { RunPredict(*predict_flags); });
 
   // models

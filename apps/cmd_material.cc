@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "sim/material_compression.h"
 #include "sim/scene.h"
 
@@ -103,9 +104,7 @@ void AddMaterialCommand(CLI::App& app) {
     const fs::path scene_path = sim::ResolveScene(a->scene, sim::DefaultScenesDir());
     const sim::Scene scene = sim::LoadScene(scene_path);
     const fs::path dir = a->out.empty() ? fs::path("out") / "material" / scene.name : fs::path(a->out);
-    if (!a->json.empty() && fs::exists(a->json) && fs::equivalent(a->json, scene_path)) {
-      throw InputError("--json " + a->json + ": that is the scene file being measured");
-    }
+    if (!a->json.empty()) CheckOutputSparesInputs(a->json, {scene_path}, "--json");
     // Found out before the press runs: the folder (created if missing) must take the outputs.
     std::error_code ec;
     fs::create_directories(dir, ec);

@@ -23,6 +23,8 @@
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
+#include "common/json_input.h"
 #include "common/version.h"
 #include "dataset/dataset.h"
 #include "learning/comparison.h"
@@ -108,7 +110,7 @@ fs::path EnsureDataset(const Case& c, const RegressFlags& flags, const std::stri
   const fs::path key_file = dir / kCacheKeyFile;
   if (!flags.regenerate && fs::is_regular_file(key_file) && fs::is_regular_file(dir / "dataset.json")) {
     try {
-      if (nlohmann::json::parse(ReadFile(key_file)) == key) {
+      if (ParseJson(ReadFile(key_file, kMaxJsonFileBytes), key_file.string()) == key) {
         *cached = true;
         return dir;
       }
@@ -252,7 +254,14 @@ void RunRegress(const RegressFlags& flags) {
       cases.push_back(c);
     }
   }
-  for (const std::string& s : suite.scenes) sim::LoadScene(sim::ResolveScene(s, flags.scenes_dir));
+  // The cache and the reports never replace the suite, its baseline (unless asked to) or a scene.
+  std::vector<fs::path> inputs = {flags.suite};
+  if (!flags.update_baseline) inputs.push_back(baseline_path);
+  for (const std::string& s : suite.scenes) {
+    inputs.push_back(sim::ResolveScene(s, flags.scenes_dir));
+    sim::LoadScene(inputs.back());
+  }
+  CheckOutputsSpareInputs({{"--cache", flags.cache}, {"--json", flags.json}, {"--junit", flags.junit}}, inputs);
   std::printf("suite %s (%s): %zu cases, methods", suite.name.c_str(), flags.suite.c_str(), cases.size());
   for (const std::string& m : suite.methods) std::printf(" %s", m.c_str());
   std::printf("; cache %s\n", flags.cache.c_str());

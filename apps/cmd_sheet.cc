@@ -5,7 +5,9 @@
 
 #include "apps/commands.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "dataset/dataset.h"
+#include "dataset/image_file.h"
 
 namespace softbench::apps {
 
@@ -20,8 +22,11 @@ struct SheetArgs {
 
 void Run(const SheetArgs& a) {
   if (a.tiles < 1) throw InputError("--tiles = " + std::to_string(a.tiles) + ", expected >= 1");
+  // The sheet is one image in memory: 400 tiles of 640x480 are ~370 MB.
+  if (a.tiles > 400) throw InputError("--tiles = " + std::to_string(a.tiles) + ", expected at most 400");
   if (a.columns < 1) throw InputError("--columns = " + std::to_string(a.columns) + ", expected >= 1");
   const dataset::DatasetPaths paths{a.dataset};
+  if (!a.out.empty()) CheckOutputSparesInputs(a.out, paths.Contents(), "--out");
   const dataset::DatasetInfo info = dataset::ReadInfo(paths.Info());
   const auto contours = dataset::ReadContours(paths.Contours(), info.frame_count);
   const auto markers = dataset::ReadLabeledPoints(paths.Markers(), info.frame_count);
@@ -53,7 +58,7 @@ void Run(const SheetArgs& a) {
     image.copyTo(sheet(cv::Rect((t % columns) * info.width, (t / columns) * info.height, info.width, info.height)));
   }
   const std::string out = a.out.empty() ? (paths.root / "contact_sheet.png").string() : a.out;
-  if (!cv::imwrite(out, sheet)) throw InputError(out + ": cannot write image");
+  dataset::WriteImageFile(out, sheet);
   std::printf("wrote %s (%d frames: green = exact contour, cyan = visible markers, red = hidden markers)\n",
               out.c_str(), tiles);
 }

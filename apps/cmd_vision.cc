@@ -19,6 +19,7 @@
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "vision/contour_tracker.h"
@@ -72,6 +73,10 @@ void RunTrack(const TrackFlags& flags) {
   const fs::path out = !flags.out.empty() ? fs::path(flags.out)
                        : is_dataset       ? fs::path(flags.input) / "track.csv"
                                           : fs::path("track.csv");
+  // The recording is never overwritten: a dataset's files and folders, or the video / image folder.
+  const std::vector<fs::path> inputs =
+      is_dataset ? dataset::DatasetPaths{flags.input}.Contents() : std::vector<fs::path>{flags.input};
+  CheckOutputSparesInputs(out, inputs, "--out");
   std::optional<cv::Rect> hsv_rect;
   if (flags.method == "hsv") hsv_rect = HsvRectangle(flags.vision, flags.input, is_dataset);
   // Streamed, so memory stays flat however long the recording; track.csv appears only when complete.
@@ -153,6 +158,11 @@ void RunEval(const EvalFlags& flags) {
     if (!fs::exists(t) && fs::exists(root / t)) t = root / t;
     options.track = t;
   }
+  // Nothing eval writes may replace the dataset, its frames or the track it scores.
+  std::vector<fs::path> inputs = dataset::DatasetPaths{root}.Contents();
+  inputs.push_back(options.track);
+  CheckOutputsSpareInputs({{"--overlay", flags.overlay}, {"--json", flags.json}, {"--per-frame", flags.per_frame}},
+                          inputs);
   std::unique_ptr<AtomicOutputDir> overlay;
   if (!flags.overlay.empty()) {
     overlay = std::make_unique<AtomicOutputDir>(flags.overlay, flags.force);

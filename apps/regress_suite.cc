@@ -10,6 +10,7 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/json_input.h"
 #include "common/version.h"
 
 namespace softbench::apps::regress {
@@ -35,17 +36,14 @@ constexpr MetricSpec kMetrics[] = {
     {"hsv", "E"},                         // pixel error of the classical HSV segmentation
 };
 
-std::string Dump(const json& v) {
-  std::string s = v.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
-}
+std::string Dump(const json& v) { return JsonForMessage(v); }
 
 // Reads one JSON file, or InputError naming it.
 json ParseFile(const fs::path& path, const char* what) {
   if (!fs::is_regular_file(path)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
-  const std::string text = ReadFile(path);
+  const std::string text = ReadFile(path, kMaxJsonFileBytes);
   try {
-    return json::parse(text);
+    return ParseJson(text, path.string());
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
   }
@@ -304,15 +302,15 @@ Suite LoadSuite(const fs::path& path) {
       v.grid = t.String("grid");
       if (v.grid != "auto" && v.grid != "on" && v.grid != "off") t.Fail("grid", t.At("grid"), "auto, on or off");
     }
-    if (t.Has("node_spacing")) v.node_spacing = t.Number("node_spacing", 0, 1e4);
-    if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", 3, 100000));
-    if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", 0, 255));
-    if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", 1, 99));
-    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", 0, 99));
-    if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", 0, 1e3);
-    if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", 1, 100000));
-    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", 0, 1);
-    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", 0, 99));
+    if (t.Has("node_spacing")) v.node_spacing = t.Number("node_spacing", kNodeSpacingRange.min, kNodeSpacingRange.max);
+    if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", kMaxNodesRange.min, kMaxNodesRange.max));
+    if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", kMotionThresholdRange.min, kMotionThresholdRange.max));
+    if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", kMedianRange.min, kMedianRange.max));
+    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", kRestoreRange.min, kRestoreRange.max));
+    if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", kArcWeightRange.min, kArcWeightRange.max);
+    if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", kNgEpochsRange.min, kNgEpochsRange.max));
+    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", kShadeMinValueRange.min, kShadeMinValueRange.max);
+    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", kCloseRange.min, kCloseRange.max));
     if (t.Has("node_order")) {
       v.node_order = t.String("node_order");
       if (v.node_order != "on" && v.node_order != "off") t.Fail("node_order", t.At("node_order"), "on or off");
@@ -323,7 +321,7 @@ Suite LoadSuite(const fs::path& path) {
         t.Fail("project_nodes", t.At("project_nodes"), "on or off");
       }
     }
-    if (t.Has("realign")) v.realign = t.Number("realign", 0, 1e3);
+    if (t.Has("realign")) v.realign = t.Number("realign", kRealignRange.min, kRealignRange.max);
     if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
     try {
       MakeParams(v, std::nullopt);

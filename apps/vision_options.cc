@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/flag_checks.h"
 #include "common/error.h"
 #include "vision/hsv_threshold.h"
 
@@ -43,9 +44,9 @@ cv::Rect ParseRect(const std::string& flag, const std::string& text) {
 }
 
 void WarnAboutIgnoredFlags(const VisionFlags& f, const vision::ContourTrackerParams& params) {
-  if (f.close >= 0 && !params.segmentation.detect_grid) {
+  if (f.close && !params.segmentation.detect_grid) {
     std::fprintf(stderr, "warning: --close %d is ignored: grid points are not tracked (the closing runs only with "
-                 "them; --grid on tracks them)\n", f.close);
+                 "them; --grid on tracks them)\n", *f.close);
   }
 }
 
@@ -64,19 +65,19 @@ vision::ContourTrackerParams MakeParams(const VisionFlags& f, const std::optiona
   }
   if (grid) {
     p.segmentation.detect_grid = true;
-    p.segmentation.close_ksize = f.close >= 0 ? f.close : 7;
+    p.segmentation.close_ksize = f.close.value_or(7);
   }
-  if (f.node_spacing >= 0) p.node_spacing_px = f.node_spacing;
-  if (f.max_nodes > 0) p.contour_gng.max_nodes = f.max_nodes;
-  if (f.motion_threshold >= 0) p.motion_threshold = f.motion_threshold;
-  if (f.median > 0) p.segmentation.median_ksize = f.median;
-  if (f.restore >= 0) p.segmentation.restore_px = f.restore;
-  if (f.arc_weight >= 0) p.arc_weight = f.arc_weight;
-  if (f.ng_epochs >= 0) p.ng.epochs = f.ng_epochs;
+  if (f.node_spacing) p.node_spacing_px = *f.node_spacing;
+  if (f.max_nodes) p.contour_gng.max_nodes = *f.max_nodes;
+  if (f.motion_threshold) p.motion_threshold = *f.motion_threshold;
+  if (f.median) p.segmentation.median_ksize = *f.median;
+  if (f.restore) p.segmentation.restore_px = *f.restore;
+  if (f.arc_weight) p.arc_weight = *f.arc_weight;
+  if (f.ng_epochs) p.ng.epochs = *f.ng_epochs;
   p.keep_order = f.node_order != "off";
   p.project_nodes = f.project_nodes != "off";
-  if (f.realign >= 0) p.realign_px = f.realign;
-  if (f.shade_min_value >= 0) p.segmentation.shade_min_value = f.shade_min_value;
+  if (f.realign) p.realign_px = *f.realign;
+  if (f.shade_min_value) p.segmentation.shade_min_value = *f.shade_min_value;
   p.segmentation.gng.seed = f.seed;
   p.contour_gng.seed = f.seed;
   p.ng.seed = f.seed;
@@ -95,6 +96,12 @@ cv::Rect HsvRectangle(const VisionFlags& f, const fs::path& dataset_root, bool i
                    "first frame)");
 }
 
+namespace {
+
+CLI::Validator InRange(SettingRange r) { return FiniteIn(r.min, r.max); }
+
+}  // namespace
+
 void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--roi", f->roi, "Region of interest x,y,w,h (px) for the first-frame colour clustering");
   cmd->add_option("--hsv-rect", f->hsv_rect,
@@ -107,23 +114,32 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
       ->check(CLI::IsMember({"auto", "on", "off"}))
       ->capture_default_str();
   cmd->add_option("--node-spacing", f->node_spacing, "Contour px per node of the contour GNG (default 5; 0 = "
-                                                     "always --max-nodes)");
-  cmd->add_option("--max-nodes", f->max_nodes, "Node budget of the contour GNG (default 200)");
+                                                     "always --max-nodes)")
+      ->check(InRange(kNodeSpacingRange));
+  cmd->add_option("--max-nodes", f->max_nodes, "Node budget of the contour GNG (default 200)")
+      ->check(InRange(kMaxNodesRange));
   cmd->add_option("--motion-threshold", f->motion_threshold,
-                  "Grey levels a pixel must change by to count as motion (default 8)");
-  cmd->add_option("--median", f->median, "Median filter aperture, odd (default 5)");
+                  "Grey levels a pixel must change by to count as motion (default 8)")
+      ->check(InRange(kMotionThresholdRange));
+  cmd->add_option("--median", f->median, "Median filter aperture, odd (default 5)")
+      ->check(InRange(kMedianRange));
   cmd->add_option("--restore", f->restore,
                   "After the median, thresholded pixels within this many px of its output come back (the "
-                  "corners it rounds off; default 1; 0 = off)");
+                  "corners it rounds off; default 1; 0 = off)")
+      ->check(InRange(kRestoreRange));
   cmd->add_option("--arc-weight", f->arc_weight,
-                  "Ordered NG: weight of the arc-length coordinates (default 0.25; 0 = plain 2-D NG)");
-  cmd->add_option("--ng-epochs", f->ng_epochs, "Batch neural-gas epochs per tracked frame (default 5)");
+                  "Ordered NG: weight of the arc-length coordinates (default 0.25; 0 = plain 2-D NG)")
+      ->check(InRange(kArcWeightRange));
+  cmd->add_option("--ng-epochs", f->ng_epochs, "Batch neural-gas epochs per tracked frame (default 5)")
+      ->check(InRange(kNgEpochsRange));
   cmd->add_option("--shade-min-value", f->shade_min_value,
                   "Shaded faces: pixels of O_c's hue and saturation (within 0.1) count as object down to this V "
-                  "(default 0.1; 0 = off: the tolerance box only)");
+                  "(default 0.1; 0 = off: the tolerance box only)")
+      ->check(InRange(kShadeMinValueRange));
   cmd->add_option("--close", f->close,
                   "Gridded objects: aperture of the morphological closing that bridges the grid lines before the "
-                  "median (default 7; 0 = off)");
+                  "median (default 7; 0 = off)")
+      ->check(InRange(kCloseRange));
   cmd->add_option("--node-order", f->node_order,
                   "on: after each NG fit, an order-preserving assignment to the parts' boundaries keeps node "
                   "order by construction; off: the NG's positions as they are")
@@ -137,7 +153,7 @@ void AddVisionFlags(CLI::App* cmd, VisionFlags* f) {
   cmd->add_option("--realign", f->realign,
                   "Drift correction: on a frame whose traced boundary lies within this many px of the first "
                   "frame's everywhere, the nodes go back to their first-frame places (default 1; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(InRange(kRealignRange));
   cmd->add_option("--seed", f->seed, "Seed of the GNG and NG input sequences")->capture_default_str();
 }
 

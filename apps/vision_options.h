@@ -15,25 +15,41 @@
 
 namespace softbench::apps {
 
-// How to segment and track; a negative number or an empty string keeps the library default.
+// Accepted range of each numeric tracker setting, for the flags and a suite's "tracker" object alike.
+struct SettingRange {
+  double min;
+  double max;
+};
+inline constexpr SettingRange kNodeSpacingRange{0, 1e4};
+inline constexpr SettingRange kMaxNodesRange{3, 100000};
+inline constexpr SettingRange kMotionThresholdRange{0, 255};
+inline constexpr SettingRange kMedianRange{1, 99};
+inline constexpr SettingRange kRestoreRange{0, 99};
+inline constexpr SettingRange kArcWeightRange{0, 1e3};
+inline constexpr SettingRange kNgEpochsRange{1, 100000};
+inline constexpr SettingRange kShadeMinValueRange{0, 1};
+inline constexpr SettingRange kCloseRange{0, 99};
+inline constexpr SettingRange kRealignRange{0, 1e3};
+
+// How to segment and track; a setting not given (nullopt) or an empty string keeps the library default.
 struct VisionFlags {
   std::string roi;            // x,y,w,h
   std::string hsv_rect;       // x,y,w,h
   std::string tolerance;      // h,s,v
   std::string grid = "auto";  // auto, on, off
-  double node_spacing = -1;   // contour px per node
-  int max_nodes = -1;         // contour GNG node budget
-  int motion_threshold = -1;  // grey levels
-  int median = -1;            // median aperture, odd
-  int restore = -1;           // rings of thresholded pixels restored after the median
-  double arc_weight = -1;     // ordered-NG arc weight
-  int ng_epochs = -1;         // batch-NG epochs per frame
-  double shade_min_value = -1;  // shaded-face V floor (0 = off)
-  int close = -1;              // --close: grid closing aperture (-1 = default: 7 on gridded objects)
+  std::optional<double> node_spacing;  // contour px per node
+  std::optional<int> max_nodes;        // contour GNG node budget
+  std::optional<int> motion_threshold;  // grey levels
+  std::optional<int> median;            // median aperture, odd
+  std::optional<int> restore;           // rings of thresholded pixels restored after the median
+  std::optional<double> arc_weight;     // ordered-NG arc weight
+  std::optional<int> ng_epochs;         // batch-NG epochs per frame
+  std::optional<double> shade_min_value;  // shaded-face V floor (0 = off)
+  std::optional<int> close;             // grid closing aperture (default 7 on gridded objects)
   std::string node_order = "on";  // on: order-preserving assignment after each NG fit; off: NG only
   std::string project_nodes = "on";  // on: emitted contour nodes on the traced boundary; off: NG centroids
-  double realign = -1;        // --realign: drift-correction tolerance, px (-1 = the tracker's default)
-  uint64_t seed = 1;          // seed of the GNG and NG input sequences
+  std::optional<double> realign;  // drift-correction tolerance, px
+  uint64_t seed = 1;              // seed of the GNG and NG input sequences
 };
 
 // "a,b,c,d" -> `count` finite numbers, or InputError naming the flag and `meaning`.

@@ -4,8 +4,6 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
 #include <system_error>
 #include <vector>
 
@@ -53,6 +51,11 @@ AtomicOutputDir::AtomicOutputDir(fs::path final_dir, bool force, StagingMode mod
       throw InputError("output folder " + final_dir_.string() +
                        ": exists and is not empty (use --force to replace it)");
     }
+    if (!fs::is_empty(final_dir_, ec) && !fs::is_regular_file(final_dir_ / kOutputMarkerFile, ec)) {
+      throw InputError("output folder " + final_dir_.string() + ": not written by softbench (no " +
+                       kOutputMarkerFile + " in it), so --force does not replace it; remove it yourself or "
+                       "choose another folder");
+    }
   }
   if (mode_ == StagingMode::kPrivate) {
     staging_ = TemporarySibling(final_dir_);
@@ -97,6 +100,8 @@ void AtomicOutputDir::ClearStaging() {
 
 void AtomicOutputDir::Commit() {
   std::error_code ec;
+  // The marker goes in last, so a staging folder cleared on resume still ends up with it.
+  WriteFileAtomically(staging_ / kOutputMarkerFile, "Written by softbench: --force may replace this folder.\n");
   // The old folder is moved aside first, so a crash between the two renames loses nothing.
   fs::path old;
   if (fs::exists(final_dir_, ec)) {
@@ -145,16 +150,6 @@ void WriteFileAtomically(const fs::path& path, const std::string& contents) {
   AtomicFileWriter writer(path);
   writer.Write(contents);
   writer.Commit();
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open (missing or unreadable)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 }  // namespace softbench

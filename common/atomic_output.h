@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "common/input_file.h"  // ReadFile, which callers of this header have always had
+
 namespace softbench {
 
 // Where an AtomicOutputDir stages its work.
@@ -13,9 +15,13 @@ enum class StagingMode {
   kResumable,  // ".NAME.partial": found again by a later process (resume); locked while in use
 };
 
+// Every output folder softbench writes holds this file; `--force` replaces only folders that do, so a
+// mistyped --out never deletes a folder of the user's (a dataset, a home folder).
+inline constexpr const char* kOutputMarkerFile = ".softbench-output";
+
 // A dataset-like output folder. The constructor checks that `final_dir` may be written (its parent
-// exists and is writable; it is absent or empty, or `force` is set) and creates the temporary folder;
-// Commit() replaces `final_dir` by it. Destroyed without Commit(), it removes the temporary folder and
+// exists and is writable; it is absent or empty, or `force` is set and it holds kOutputMarkerFile) and
+// creates the temporary folder; Commit() writes the marker and replaces `final_dir` by it. Destroyed without Commit(), it removes the temporary folder and
 // leaves `final_dir` exactly as it was (kResumable: unless Keep() was called). Throws InputError
 // naming the folder and the problem, also when another process holds the kResumable staging folder.
 class AtomicOutputDir {
@@ -74,8 +80,5 @@ class AtomicFileWriter {
 // Writes `contents` to `path` through a temporary file in the same folder and a rename.
 // Throws InputError naming the file when it cannot be written.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
-
-// Reads a whole file; throws InputError naming the file when it cannot be read.
-std::string ReadFile(const std::filesystem::path& path);
 
 }  // namespace softbench

@@ -11,6 +11,7 @@
 #include "common/atomic_output.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_input.h"
 
 namespace softbench::dataset {
 namespace fs = std::filesystem;
@@ -55,7 +56,7 @@ T Field(const json& j, const char* key, const std::string& source) {
   if (!j.contains(key)) throw InputError(source + ": missing field '" + key + "'");
   const json& v = j.at(key);
   const auto wrong = [&](const std::string& expected) {
-    return InputError(source + ": field '" + std::string(key) + "' = " + v.dump() + ", expected " + expected);
+    return InputError(source + ": field '" + std::string(key) + "' = " + JsonForMessage(v) + ", expected " + expected);
   };
   // Integers are read exactly: a fraction or a value out of range is an error, never a cast.
   if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
@@ -74,7 +75,7 @@ T Field(const json& j, const char* key, const std::string& source) {
     try {
       return v.get<T>();
     } catch (const json::exception&) {
-      throw InputError(source + ": field '" + std::string(key) + "' has the wrong type (" + v.dump() + ")");
+      throw InputError(source + ": field '" + std::string(key) + "' has the wrong type (" + JsonForMessage(v) + ")");
     }
   }
 }
@@ -89,7 +90,7 @@ T OptionalField(const json& j, const char* key, T fallback, const std::string& s
 const json* OptionalObject(const json& j, const char* key, const std::string& source) {
   if (!j.contains(key)) return nullptr;
   if (!j.at(key).is_object()) {
-    throw InputError(source + ": field '" + std::string(key) + "' = " + j.at(key).dump() + ", expected a JSON object");
+    throw InputError(source + ": field '" + std::string(key) + "' = " + JsonForMessage(j.at(key)) + ", expected a JSON object");
   }
   return &j.at(key);
 }
@@ -140,14 +141,27 @@ std::string Join(const std::vector<double>& values) {
   return line;
 }
 
+// One pixel coordinate (track node, contour point, marker) against the bounds of dataset.h; `extent`
+// is the image's width or height along that axis, when known.
+void CheckPixelCoordinate(double v, const char* axis, std::optional<int> extent, const std::string& where) {
+  const double limit = extent ? kTrackCoordinateImageSizes * *extent : kMaxTrackCoordinate_px;
+  if (std::fabs(v) <= limit) return;
+  const std::string why = extent ? " (" + FormatCsvNumber(kTrackCoordinateImageSizes) + " x the image's " +
+                                       (axis[0] == 'x' ? "width " : "height ") + std::to_string(*extent) + " px)"
+                                 : "";
+  throw InputError(where + ": " + axis + " = " + FormatCsvNumber(v) + ", expected within +-" + FormatCsvNumber(limit) +
+                   " px" + why);
+}
+
+
 }  // namespace
 
-DatasetInfo ReadInfo(const fs::path& path) { return ParseInfo(ReadFile(path), path.string()); }
+DatasetInfo ReadInfo(const fs::path& path) { return ParseInfo(ReadFile(path, kMaxJsonFileBytes), path.string()); }
 
 DatasetInfo ParseInfo(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
+    j = ParseJson(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
   }
@@ -237,6 +251,18 @@ std::vector<SensorSample> ReadSensors(const fs::path& path, int expected_frames)
   return ParseSensors(ReadFile(path), path.string(), expected_frames);
 }
 
+namespace {
+
+// A hand reports its encoders and gauges as 32-bit counts at most; a value beyond that is a damaged
+// file, and would train a model whose normalisation squeezes every real reading to one value.
+void CheckSensorCounts(double v, const std::string& column, const std::string& source, size_t row) {
+  if (std::fabs(v) <= kMaxSensorCounts) return;
+  throw InputError(source + " line " + std::to_string(row + 2) + ": column " + column + " = " + FormatCsvNumber(v) +
+                   ", expected within +-" + FormatCsvNumber(kMaxSensorCounts) + " counts");
+}
+
+}  // namespace
+
 std::vector<SensorSample> ParseSensors(const std::string& text, const std::string& source, int expected_frames) {
   const CsvTable t =
       ParseCsv(text, source, {"frame", "time_s", "p1", "p2", "p3", "spread", "f1", "f2", "f3"});
@@ -251,6 +277,9 @@ std::vector<SensorSample> ParseSensors(const std::string& text, const std::strin
     SensorSample s;
     s.frame = FrameOf(row[c_frame], -1, source, r);
     s.time_s = row[c_time];
+    for (int c : {c_p[0], c_p[1], c_p[2], c_spread, c_f[0], c_f[1], c_f[2]}) {
+      CheckSensorCounts(row[c], t.columns[c], source, r);
+    }
     for (int i = 0; i < 3; ++i) {
       s.finger_counts[i] = row[c_p[i]];
       s.strain_counts[i] = row[c_f[i]];
@@ -283,6 +312,8 @@ std::vector<std::vector<Point2>> ParseContours(const std::string& text, const st
   std::vector<std::vector<Point2>> contours(frame_count);
   for (size_t r = 0; r < t.rows.size(); ++r) {
     const int frame = FrameOf(t.rows[r][c_frame], frame_count, source, r);
+    CheckPixelCoordinate(t.rows[r][c_x], "x", std::nullopt, source + " row " + std::to_string(r + 1));
+    CheckPixelCoordinate(t.rows[r][c_y], "y", std::nullopt, source + " row " + std::to_string(r + 1));
     contours[frame].push_back({t.rows[r][c_x], t.rows[r][c_y]});
   }
   return contours;
@@ -317,6 +348,8 @@ std::vector<std::vector<LabeledPoint>> ParseLabeledPoints(const std::string& tex
     if (on_outline && !visible) {
       throw InputError(source + " row " + std::to_string(r + 1) + ": on_outline = 1 for a marker that is not visible");
     }
+    CheckPixelCoordinate(row[c_x], "x", std::nullopt, source + " row " + std::to_string(r + 1));
+    CheckPixelCoordinate(row[c_y], "y", std::nullopt, source + " row " + std::to_string(r + 1));
     points[frame].push_back({id, {row[c_x], row[c_y]}, visible, on_outline});
   }
   return points;
@@ -457,11 +490,12 @@ std::string StateToCsv(const std::vector<StateSample>& samples) {
   return out;
 }
 
-Track ReadTrack(const fs::path& path, int expected_frames) {
-  return ParseTrack(ReadFile(path), path.string(), expected_frames);
+Track ReadTrack(const fs::path& path, int expected_frames, std::optional<ImageSize> image) {
+  return ParseTrack(ReadFile(path), path.string(), expected_frames, image);
 }
 
-Track ParseTrack(const std::string& text, const std::string& source, int expected_frames) {
+Track ParseTrack(const std::string& text, const std::string& source, int expected_frames,
+                 std::optional<ImageSize> image) {
   const CsvTable t = ParseCsv(text, source, {"frame", "node", "x", "y"}, /*allow_non_finite=*/true);
   const int c_frame = t.Column("frame", source), c_node = t.Column("node", source);
   const int c_x = t.Column("x", source), c_y = t.Column("y", source);
@@ -506,6 +540,8 @@ Track ParseTrack(const std::string& text, const std::string& source, int expecte
     if (!std::isfinite(row[c_x]) || !std::isfinite(row[c_y])) {
       throw InputError(where + ": x, y must be finite unless status is 2 (lost)");
     }
+    CheckPixelCoordinate(row[c_x], "x", image ? std::optional<int>(image->width) : std::nullopt, where);
+    CheckPixelCoordinate(row[c_y], "y", image ? std::optional<int>(image->height) : std::nullopt, where);
     if (node != static_cast<int>(tf.nodes.size())) {
       throw InputError(where + ": node " + std::to_string(node) + ", expected " + std::to_string(tf.nodes.size()));
     }

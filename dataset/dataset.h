@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -142,6 +143,11 @@ struct DatasetPaths {
   std::filesystem::path Markers() const { return root / "truth" / "markers.csv"; }
   std::filesystem::path Grid() const { return root / "truth" / "grid.csv"; }
   std::filesystem::path State() const { return root / "truth" / "state.csv"; }
+  // What a command reading the dataset must never overwrite (common/output_guard.h): its files and its
+  // frames/ and truth/ folders. The root itself is not listed: new outputs may go inside it (track.csv).
+  std::vector<std::filesystem::path> Contents() const {
+    return {Info(), Sensors(), root / "frames", root / "truth"};
+  }
 };
 
 // "000042.png"
@@ -154,6 +160,9 @@ std::string FrameFileName(int frame);
 DatasetInfo ReadInfo(const std::filesystem::path& path);
 DatasetInfo ParseInfo(const std::string& json_text, const std::string& source);
 std::string InfoToJson(const DatasetInfo& info);
+
+// Largest magnitude of a sensor reading (encoder or strain counts): a 32-bit counter's range.
+inline constexpr double kMaxSensorCounts = 2147483648.0;
 
 // sensors.csv; `expected_frames` < 0 accepts any count, otherwise the row count must match.
 std::vector<SensorSample> ReadSensors(const std::filesystem::path& path, int expected_frames = -1);
@@ -181,10 +190,23 @@ std::vector<StateSample> ParseState(const std::string& csv_text, const std::stri
                                     int expected_frames = -1);
 std::string StateToCsv(const std::vector<StateSample>& samples);
 
+// The frame size pixel coordinates refer to.
+struct ImageSize {
+  int width = 0;   // px, > 0
+  int height = 0;  // px, > 0
+};
+// Track nodes may lie off the image (a contour partly out of view), but no farther than this many
+// image sizes from the origin; without a known image size, no farther than kMaxTrackCoordinate_px.
+// Absurd values (1e30) would make the float->int conversions of the metrics undefined.
+inline constexpr double kTrackCoordinateImageSizes = 10;
+inline constexpr double kMaxTrackCoordinate_px = 1e6;
+
 // track.csv. Every frame 0..n-1 must be present with the same node ids 0..node_count-1; x,y may be
-// NaN only on kLost frames. `expected_frames` < 0 accepts any count.
-Track ReadTrack(const std::filesystem::path& path, int expected_frames = -1);
-Track ParseTrack(const std::string& csv_text, const std::string& source, int expected_frames = -1);
+// NaN only on kLost frames and lie within the bounds above. `expected_frames` < 0 accepts any count.
+Track ReadTrack(const std::filesystem::path& path, int expected_frames = -1,
+                std::optional<ImageSize> image = std::nullopt);
+Track ParseTrack(const std::string& csv_text, const std::string& source, int expected_frames = -1,
+                 std::optional<ImageSize> image = std::nullopt);
 std::string TrackToCsv(const Track& track);
 // The same text in pieces, for writing a track as it is made: the header line, then each frame's rows.
 std::string TrackCsvHeader();

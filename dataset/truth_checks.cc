@@ -26,11 +26,19 @@ bool HandOpen(const StateSample& s) {
   return std::all_of(s.proximal_rad.begin(), s.proximal_rad.end(), [](double q) { return q < kOpenProximal_rad; });
 }
 
-cv::Mat ReadMask(const fs::path& path) {
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+// Reads one image of the dataset; every pixel loop below indexes frame, mask and silhouette alike, so
+// an image of another size than dataset.json states is refused (it would be read out of bounds).
+cv::Mat ReadImageOfSize(const fs::path& path, int imread_flags, cv::Size expected) {
+  cv::Mat m = cv::imread(path.string(), imread_flags);
   if (m.empty()) throw InputError(path.string() + ": missing or unreadable image");
+  if (m.size() != expected) {
+    throw InputError(path.string() + ": " + std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", expected " +
+                     std::to_string(expected.width) + "x" + std::to_string(expected.height) + " as dataset.json states");
+  }
   return m;
 }
+
+cv::Mat ReadMask(const fs::path& path, cv::Size expected) { return ReadImageOfSize(path, cv::IMREAD_GRAYSCALE, expected); }
 
 std::vector<cv::Point> OuterContour(const cv::Mat& mask) {
   std::vector<std::vector<cv::Point>> contours;
@@ -151,14 +159,15 @@ std::vector<std::pair<int, int>> HandClosings(const std::vector<StateSample>& st
 }
 
 // Centroid of a mask image's object pixels; throws when it has none.
-Point2 MaskCentroid(const fs::path& path) {
-  const cv::Moments m = cv::moments(ReadMask(path), true);
+Point2 MaskCentroid(const fs::path& path, cv::Size image_size) {
+  const cv::Moments m = cv::moments(ReadMask(path, image_size), true);
   if (m.m00 <= 0) throw InputError(path.string() + ": the object is not in the frame");
   return {m.m10 / m.m00, m.m01 / m.m00};
 }
 
 // The squeeze geometry at each closing's peak of total finger force, and the palm's peak force.
-void MeasureSqueezes(const DatasetPaths& paths, const std::vector<StateSample>& state, TruthReport* r) {
+void MeasureSqueezes(const DatasetPaths& paths, cv::Size image_size, const std::vector<StateSample>& state,
+                     TruthReport* r) {
   r->grasp_contacts_measured = !state.empty() && state.front().has_object_contacts;
   if (!r->grasp_contacts_measured) return;
   for (const StateSample& s : state) r->palm_force_max_N = std::max(r->palm_force_max_N, s.palm_force_N);
@@ -169,7 +178,7 @@ void MeasureSqueezes(const DatasetPaths& paths, const std::vector<StateSample>& 
     if (TotalFingerForce(*peak_it) <= kContactForce_N) continue;  // the closing never reached the object
     const int peak = static_cast<int>(peak_it - state.begin());
     const SqueezeGeometry g =
-        MeasureSqueeze(peak_it->contact_px, peak_it->finger_object_force_N, MaskCentroid(paths.Silhouette(peak)));
+        MeasureSqueeze(peak_it->contact_px, peak_it->finger_object_force_N, MaskCentroid(paths.Silhouette(peak), image_size));
     ++r->squeeze_closings;
     if (g.centroid_inside) {
       ++r->squeeze_centroid_inside;
@@ -302,7 +311,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   }
 
   // Images: deformation and occlusion from the silhouettes, colour and markers from frame and mask.
-  const cv::Mat rest = ReadMask(paths.Silhouette(0));
+  const cv::Size image_size(info.width, info.height);
+  const cv::Mat rest = ReadMask(paths.Silhouette(0), image_size);
   const std::vector<cv::Point> rest_contour = OuterContour(rest);
   const cv::Rect box = cv::boundingRect(rest);
   r.rest_width_px = std::min(box.width, box.height);
@@ -312,8 +322,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   std::vector<double> marker_distances;
   bool squeezed = false;
   for (int i = 0; i < r.frames; i += stride) {
-    const cv::Mat silhouette = ReadMask(paths.Silhouette(i));
-    const cv::Mat mask = ReadMask(paths.Mask(i));
+    const cv::Mat silhouette = ReadMask(paths.Silhouette(i), image_size);
+    const cv::Mat mask = ReadMask(paths.Mask(i), image_size);
     // Shape change: the silhouette's contour against the rest contour, centroids aligned so that the
     // object rolling or sliding in the hand does not count as deformation.
     cv::Point2d rest_centre(0, 0);
@@ -332,8 +342,7 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
       r.max_occlusion_frame = i;
     }
     // Colour: hue of the frame under the mask against the object's hue (median of frame 0).
-    cv::Mat frame = cv::imread(paths.Frame(i).string(), cv::IMREAD_COLOR);
-    if (frame.empty()) throw InputError(paths.Frame(i).string() + ": missing or unreadable frame");
+    const cv::Mat frame = ReadImageOfSize(paths.Frame(i), cv::IMREAD_COLOR, image_size);
     cv::Mat hsv;
     cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV_FULL);
     if (object_hue < 0) {
@@ -377,7 +386,7 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
     r.marker_boundary_p95_px = Percentile(marker_distances, 0.95);
     r.marker_boundary_max_px = Percentile(marker_distances, 1.0);
   }
-  MeasureSqueezes(paths, state, &r);
+  MeasureSqueezes(paths, image_size, state, &r);
   return r;
 }
 

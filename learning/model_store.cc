@@ -12,6 +12,7 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/json_input.h"
 
 namespace softbench::learning {
 
@@ -61,13 +62,13 @@ T Get(const json& j, const std::string& key, const std::string& where, const std
     }
     return v.get<T>();
   } catch (const json::exception&) {
-    throw InputError(source + ": field '" + name + "' has the wrong type (" + v.dump() + ")");
+    throw InputError(source + ": field '" + name + "' has the wrong type (" + JsonForMessage(v) + ")");
   }
 }
 
 double ParseHexFloat(const json& v, const std::string& name, const std::string& source) {
   if (!v.is_string()) {
-    throw InputError(source + ": field '" + name + "' = " + v.dump() +
+    throw InputError(source + ": field '" + name + "' = " + JsonForMessage(v) +
                      ", expected a hex-float string such as \"0x1.8p+0\"");
   }
   const std::string& s = v.get_ref<const std::string&>();
@@ -178,7 +179,7 @@ ContourModel ModelFromJson(const std::string& text, const std::string& source,
   // A truncated file is not a complete JSON document: say so before anything else.
   json j;
   try {
-    j = json::parse(text);
+    j = ParseJson(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not a complete JSON document (truncated or corrupt file?): " +
                      std::string(e.what()));
@@ -298,7 +299,7 @@ void SaveModel(const fs::path& path, const ContourModel& model) {
 }
 
 ContourModel LoadModel(const fs::path& path, int expected_node_count) {
-  return ModelFromJson(ReadFile(path), path.string(), expected_node_count);
+  return ModelFromJson(ReadFile(path, kMaxJsonFileBytes), path.string(), expected_node_count);
 }
 
 std::vector<ModelListing> ListModels(const fs::path& dir) {
@@ -318,7 +319,7 @@ std::vector<ModelListing> ListModels(const fs::path& dir) {
     // JSON files of other kinds (a dataset.json, notes) are not part of the database: skip them.
     // A file that is not complete JSON may be a truncated model, so it is listed as invalid.
     try {
-      const json j = json::parse(ReadFile(f));
+      const json j = ParseJson(ReadFile(f, kMaxJsonFileBytes), f.string());
       if (!j.is_object() || j.value("format", std::string()) != kModelFormatName) continue;
     } catch (const std::exception&) {
     }

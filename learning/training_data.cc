@@ -46,12 +46,12 @@ dataset::Track TrackFromMarkers(const std::vector<std::vector<dataset::LabeledPo
   return track;
 }
 
-dataset::Track ReadTrackOrMarkers(const fs::path& path, int frame_count) {
+dataset::Track ReadTrackOrMarkers(const fs::path& path, int frame_count, std::optional<dataset::ImageSize> image) {
   const std::string name = path.filename().string();
   if (name == "markers.csv" || name == "grid.csv") {
     return TrackFromMarkers(dataset::ReadLabeledPoints(path, frame_count), path.string());
   }
-  return dataset::ReadTrack(path);
+  return dataset::ReadTrack(path, -1, image);
 }
 
 dataset::Track AppendNodes(const dataset::Track& track, const dataset::Track& extra,
@@ -88,10 +88,11 @@ TrainTestSets LoadSets(const fs::path& dataset_dir, const fs::path& track_path, 
   sets.info = dataset::ReadInfo(paths.Info());
   const std::vector<dataset::SensorSample> sensors =
       dataset::ReadSensors(paths.Sensors(), sets.info.frame_count);
-  dataset::Track track = ReadTrackOrMarkers(track_path, sets.info.frame_count);
+  const dataset::ImageSize image{sets.info.width, sets.info.height};
+  dataset::Track track = ReadTrackOrMarkers(track_path, sets.info.frame_count, image);
   const int track_file_nodes = track.node_count;
   if (!grid_path.empty()) {
-    track = AppendNodes(track, ReadTrackOrMarkers(grid_path, sets.info.frame_count),
+    track = AppendNodes(track, ReadTrackOrMarkers(grid_path, sets.info.frame_count, image),
                         track_path.string(), grid_path.string());
   }
   sets.all = BuildSamples(sensors, track, paths.Sensors().string(), track_path.string());

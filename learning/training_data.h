@@ -4,6 +4,7 @@
 // interpolation baselines of `softbench compare` need the training contours).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "dataset/dataset.h"
@@ -52,7 +53,8 @@ dataset::Track TrackFromMarkers(const std::vector<std::vector<dataset::LabeledPo
 
 // `path` as a track: a file named markers.csv or grid.csv is read as labeled points (ReadLabeledPoints)
 // and converted by TrackFromMarkers, anything else is read as track.csv (ReadTrack).
-dataset::Track ReadTrackOrMarkers(const std::filesystem::path& path, int frame_count);
+dataset::Track ReadTrackOrMarkers(const std::filesystem::path& path, int frame_count,
+                                  std::optional<dataset::ImageSize> image = std::nullopt);
 
 // `track` with the nodes of `extra` appended to every frame (contour nodes, then grid points, as the
 // paper's Fig. 12 network outputs them). A frame lost in either is lost. Throws InputError naming the

@@ -12,8 +12,10 @@
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_input.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
+#include "dataset/image_file.h"
 #include "sim/mujoco_errors.h"
 #include "sim/simulator.h"
 
@@ -26,7 +28,7 @@ namespace {
 constexpr const char* kCheckpointFile = "resume.json";  // inside the staging folder only
 
 void WritePng(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  if (!cv::imwrite(path.string(), image, params)) throw InputError(path.string() + ": cannot write image");
+  dataset::WriteImageFile(path, image, params);
 }
 
 // Fixed compression settings keep the bytes identical from run to run.
@@ -138,7 +140,7 @@ std::optional<Checkpoint> ReadCheckpoint(const fs::path& staging) {
   std::error_code ec;
   if (!fs::exists(staging / kCheckpointFile, ec)) return std::nullopt;
   try {
-    const json j = json::parse(ReadFile(staging / kCheckpointFile));
+    const json j = ParseJson(ReadFile(staging / kCheckpointFile, kMaxJsonFileBytes), kCheckpointFile);
     Checkpoint c;
     c.run = j.at("run");
     c.frames_done = j.at("frames_done").get<int>();

@@ -10,6 +10,8 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/json_input.h"
+#include "common/output_guard.h"
 
 #ifndef SOFTBENCH_SOURCE_DIR
 #define SOFTBENCH_SOURCE_DIR "."
@@ -40,13 +42,13 @@ class FieldReader {
           (v.is_number_unsigned() ? v.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max())
                                   : (v.get<int64_t>() < std::numeric_limits<int>::min() ||
                                      v.get<int64_t>() > std::numeric_limits<int>::max()))) {
-        throw InputError(source_ + ": " + Name(key) + " = " + v.dump() + ", expected an integer");
+        throw InputError(source_ + ": " + Name(key) + " = " + JsonForMessage(v) + ", expected an integer");
       }
     }
     try {
       out = v.get<T>();
     } catch (const json::exception&) {
-      throw InputError(source_ + ": " + Name(key) + " = " + v.dump() + " has the wrong type");
+      throw InputError(source_ + ": " + Name(key) + " = " + JsonForMessage(v) + " has the wrong type");
     }
   }
 
@@ -100,7 +102,10 @@ void Scene::Validate(const std::string& source) const {
     if (!ok || !std::isfinite(value)) problems.push_back(field + " = " + Num(value) + ", expected " + expected);
   };
   const ObjectSpec& o = object;
-  if (o.name.empty()) problems.push_back("object.name is empty");
+  if (!IsSafePathComponent(name)) problems.push_back("name = '" + name + "', expected " + kSafePathComponentRule);
+  if (!IsSafePathComponent(o.name)) {
+    problems.push_back("object.name = '" + o.name + "', expected " + kSafePathComponentRule);
+  }
   if (o.shape != "ellipsoid" && o.shape != "box" && o.shape != "cylinder") {
     problems.push_back("object.shape = '" + o.shape + "', expected ellipsoid, box or cylinder");
   }
@@ -167,7 +172,8 @@ void Scene::Validate(const std::string& source) const {
        "sensors.strain_max_counts", sensors.strain_max_counts, "> strain_offset_counts >= 0");
   need(render.width >= 16 && render.width <= 640, "render.width", render.width, "16..640");
   need(render.height >= 16 && render.height <= 480, "render.height", render.height, "16..480");
-  need(render.fps > 0 && render.fps <= 240, "render.fps", render.fps, "in (0, 240]");
+  // At least 1 frame/s: each frame is simulated in full, and 0.0001 frames/s meant hours of physics per frame.
+  need(render.fps >= 1 && render.fps <= 240, "render.fps", render.fps, "in [1, 240]");
   need(render.frames >= 1 && render.frames <= 100000, "render.frames", render.frames, "1..100000");
   need(hand.spread_deg >= 0 && hand.spread_deg <= 180, "hand.spread_deg", hand.spread_deg, "0..180");
   need(hand.breakaway_torque_Nm > 0, "hand.breakaway_torque_Nm", hand.breakaway_torque_Nm, "> 0");
@@ -226,7 +232,7 @@ SensorSpec SensorPreset(const std::string& name, const std::string& source) {
 Scene ParseScene(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text);
+    j = ParseJson(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not valid JSON (" + e.what() + ")");
   }
@@ -358,7 +364,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
   return s;
 }
 
-Scene LoadScene(const fs::path& path) { return ParseScene(ReadFile(path), path.string()); }
+Scene LoadScene(const fs::path& path) { return ParseScene(ReadFile(path, kMaxJsonFileBytes), path.string()); }
 
 fs::path DefaultScenesDir() {
   if (const char* env = std::getenv("SOFTBENCH_SCENES")) return env;

@@ -11,6 +11,7 @@
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_input.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "sim/dataset_writer.h"
@@ -38,16 +39,16 @@ std::string SafeName(const std::string& s) {
 
 // A list of finite numbers (or integers), refusing duplicates: each value names folders.
 std::vector<double> NumberList(const json& j, const std::string& field, const std::string& source) {
-  if (!j.is_array() || j.empty()) throw InputError(source + ": " + field + " = " + j.dump() + ", expected a non-empty array of numbers");
+  if (!j.is_array() || j.empty()) throw InputError(source + ": " + field + " = " + JsonForMessage(j) + ", expected a non-empty array of numbers");
   std::vector<double> v;
   std::set<std::string> seen;
   for (size_t i = 0; i < j.size(); ++i) {
     if (!j[i].is_number() || !std::isfinite(j[i].get<double>())) {
-      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + j[i].dump() + ", expected a number");
+      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + ", expected a number");
     }
     v.push_back(j[i].get<double>());
     if (!seen.insert(FormatCsvNumber(v.back())).second) {
-      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + j[i].dump() + " is listed twice");
+      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + " is listed twice");
     }
   }
   return v;
@@ -62,20 +63,20 @@ std::vector<uint64_t> Seeds(const json& j, const std::string& source) {
     }
     if (!j.contains("first") || !j["first"].is_number_unsigned() || !j.contains("count") ||
         !j["count"].is_number_unsigned() || j["count"].get<uint64_t>() == 0 || j["count"].get<uint64_t>() > kMaxJobs) {
-      throw InputError(source + ": seeds = " + j.dump() + ", expected {\"first\": A, \"count\": N} with integers A >= 0, 1 <= N <= " +
+      throw InputError(source + ": seeds = " + JsonForMessage(j) + ", expected {\"first\": A, \"count\": N} with integers A >= 0, 1 <= N <= " +
                        std::to_string(kMaxJobs));
     }
     for (uint64_t i = 0; i < j["count"].get<uint64_t>(); ++i) seeds.push_back(j["first"].get<uint64_t>() + i);
     return seeds;
   }
-  if (!j.is_array() || j.empty()) throw InputError(source + ": seeds = " + j.dump() + ", expected a non-empty array of integers >= 0 or {\"first\": A, \"count\": N}");
+  if (!j.is_array() || j.empty()) throw InputError(source + ": seeds = " + JsonForMessage(j) + ", expected a non-empty array of integers >= 0 or {\"first\": A, \"count\": N}");
   std::set<uint64_t> seen;
   for (size_t i = 0; i < j.size(); ++i) {
     if (!j[i].is_number_unsigned()) {
-      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + j[i].dump() + ", expected an integer >= 0");
+      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + ", expected an integer >= 0");
     }
     if (!seen.insert(j[i].get<uint64_t>()).second) {
-      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + j[i].dump() + " is listed twice");
+      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + " is listed twice");
     }
     seeds.push_back(j[i].get<uint64_t>());
   }
@@ -128,7 +129,7 @@ std::vector<SweepJob> ReadPlan(const fs::path& dir) {
                      " (not written by `softbench generate --sweep`, or no shard has started yet)");
   }
   try {
-    const json j = json::parse(ReadFile(path));
+    const json j = ParseJson(ReadFile(path, kMaxJsonFileBytes), path.string());
     if (j.at("format") != "softbench-sweep" || j.at("version") != 1) throw InputError("");
     std::vector<SweepJob> jobs;
     for (const json& job : j.at("jobs")) jobs.push_back(JobFromJson(job));
@@ -152,7 +153,7 @@ std::string IncompleteReason(const SweepJob& job, const fs::path& folder) {
   if (fs::exists(staging, ec)) {
     std::string saved = "no frame saved yet";
     try {
-      const json c = json::parse(ReadFile(staging / "resume.json"));
+      const json c = ParseJson(ReadFile(staging / "resume.json", kMaxJsonFileBytes), "resume.json");
       saved = std::to_string(c.at("frames_done").get<int>()) + " of " + std::to_string(job.frames) + " frames saved";
     } catch (const std::exception&) {
     }
@@ -188,7 +189,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   const std::string source = "sweep " + file.string();
   json j;
   try {
-    j = json::parse(ReadFile(file));
+    j = ParseJson(ReadFile(file, kMaxJsonFileBytes), source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not valid JSON (" + e.what() + ")");
   }
@@ -203,7 +204,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
 
   // The axes of the sweep.
   const json& scenes = j["scenes"];
-  if (!scenes.is_array() || scenes.empty()) throw InputError(source + ": scenes = " + scenes.dump() + ", expected a non-empty array of scene names");
+  if (!scenes.is_array() || scenes.empty()) throw InputError(source + ": scenes = " + JsonForMessage(scenes) + ", expected a non-empty array of scene names");
   const std::vector<uint64_t> seeds = Seeds(j["seeds"], source);
   const std::vector<double> forces = j.contains("force_levels") ? NumberList(j["force_levels"], "force_levels", source) : std::vector<double>{1.0};
   std::vector<double> drifts;  // empty: each scene's own
@@ -211,20 +212,20 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   int frames = -1, width = -1, height = -1;
   double fps = -1;
   if (j.contains("frames")) {
-    if (!j["frames"].is_number_integer()) throw InputError(source + ": frames = " + j["frames"].dump() + ", expected an integer");
+    if (!j["frames"].is_number_integer()) throw InputError(source + ": frames = " + JsonForMessage(j["frames"]) + ", expected an integer");
     frames = j["frames"].get<int>();
   }
   if (j.contains("size")) {
     std::smatch m;
     const std::string size = j["size"].is_string() ? j["size"].get<std::string>() : "";
     if (!std::regex_match(size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
-      throw InputError(source + ": size = " + j["size"].dump() + ", expected \"WIDTHxHEIGHT\", e.g. \"160x120\"");
+      throw InputError(source + ": size = " + JsonForMessage(j["size"]) + ", expected \"WIDTHxHEIGHT\", e.g. \"160x120\"");
     }
     width = std::stoi(m[1]);
     height = std::stoi(m[2]);
   }
   if (j.contains("fps")) {
-    if (!j["fps"].is_number()) throw InputError(source + ": fps = " + j["fps"].dump() + ", expected a number");
+    if (!j["fps"].is_number()) throw InputError(source + ": fps = " + JsonForMessage(j["fps"]) + ", expected a number");
     fps = j["fps"].get<double>();
   }
 
@@ -233,9 +234,9 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   sweep.file = file;
   std::set<std::string> names;
   for (size_t s = 0; s < scenes.size(); ++s) {
-    if (!scenes[s].is_string()) throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + scenes[s].dump() + ", expected a scene name");
+    if (!scenes[s].is_string()) throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) + ", expected a scene name");
     const fs::path scene_file = ResolveScene(scenes[s].get<std::string>(), scenes_dir);
-    const std::string text = ReadFile(scene_file);
+    const std::string text = ReadFile(scene_file, kMaxJsonFileBytes);
     const Scene base = ParseScene(text, scene_file.string());
     const std::vector<double> scene_drifts = drifts.empty() ? std::vector<double>{base.lighting.drift_amplitude} : drifts;
     for (double force : forces) {
@@ -256,7 +257,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
           job.name = SafeName(job.scene) + "_f" + FormatCsvNumber(force) + "_l" + FormatCsvNumber(drift) + "_s" +
                      std::to_string(seed);
           if (!names.insert(job.name).second) {
-            throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + scenes[s].dump() +
+            throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) +
                              " gives job " + job.name + " twice (a scene listed twice?)");
           }
           // The first job of each scene and force level validates the values the sweep sets.
@@ -280,7 +281,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
 }
 
 Scene JobScene(const SweepJob& job) {
-  const std::string text = ReadFile(job.scene_file);
+  const std::string text = ReadFile(job.scene_file, kMaxJsonFileBytes);
   if (Sha256Hex(text) != job.scene_sha256) {
     throw InputError("scene " + job.scene_file.string() + ": changed since the sweep was read");
   }

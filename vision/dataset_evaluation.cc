@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/progress_bar.h"
+#include "dataset/image_file.h"
 #include "vision/frame_source.h"
 #include "vision/hsv_threshold.h"
 #include "vision/metrics.h"
@@ -71,7 +72,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   if (fs::exists(paths.Markers())) markers = dataset::ReadLabeledPoints(paths.Markers(), info.frame_count);
   if (info.has_grid && fs::exists(paths.Grid())) grid = dataset::ReadLabeledPoints(paths.Grid(), info.frame_count);
   std::optional<dataset::Track> given_track;
-  if (!options.track.empty()) given_track = dataset::ReadTrack(options.track, info.frame_count);
+  if (!options.track.empty()) given_track = dataset::ReadTrack(options.track, info.frame_count, dataset::ImageSize{info.width, info.height});
   r.given_track = given_track.has_value();
 
   auto read_mask = [&](int i) {
@@ -233,13 +234,13 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
     if (!options.overlay_dir.empty()) {
       cv::Mat pic = frame.clone();
       DrawTrackedNodes(tf, r.overlay_contour_prefix, &pic);
-      cv::imwrite((options.overlay_dir / dataset::FrameFileName(i)).string(), pic);
+      dataset::WriteImageFile(options.overlay_dir / dataset::FrameFileName(i), pic);
     }
     if (bar) bar->Update(i + 1);
   }
   if (bar) bar->Finish();
   if (!options.overlay_dir.empty()) {
-    cv::imwrite((options.overlay_dir / "trajectories.png").string(), DrawTrajectories(first_frame, track));
+    dataset::WriteImageFile(options.overlay_dir / "trajectories.png", DrawTrajectories(first_frame, track));
   }
 
   // The scores.

@@ -98,6 +98,11 @@ FrameSource::FrameSource(const fs::path& input) : input_(input) {
     frame_count_ = static_cast<int>(files_.size());
     return;
   }
+  // A device or a FIFO would be decoded as an endless stream.
+  if (!fs::is_regular_file(input, ec)) {
+    throw InputError(input.string() + ": not a regular file (a device, pipe or socket), expected a video file, "
+                     "an image folder or a dataset");
+  }
   kind_ = InputKind::kVideo;
   video_ = std::make_unique<VideoDecoder>(input);
   frame_count_ = video_->frame_count();

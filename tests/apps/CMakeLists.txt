@@ -1,12 +1,12 @@
 # Tests of apps/.
 # The learning subcommands, in-process (apps/cmd_learning.cc compiled in) and through the program.
 softbench_add_test(apps_learning_cli_test
-  SOURCES learning_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_learning.cc
+  SOURCES learning_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_learning.cc ${SOFTBENCH_SOURCE_DIR}/apps/flag_checks.cc
   LIBS softbench::learning softbench::dataset CLI11::CLI11)
 # The vision subcommands, in-process (apps/cmd_vision.cc compiled in).
 softbench_add_test(apps_vision_cli_test
   SOURCES vision_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_vision.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc
-    ${SOFTBENCH_SOURCE_DIR}/apps/stop_signal.cc
+    ${SOFTBENCH_SOURCE_DIR}/apps/stop_signal.cc ${SOFTBENCH_SOURCE_DIR}/apps/flag_checks.cc
   LIBS softbench::vision softbench::dataset CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # softbench_add_program_test(NAME SOURCES ... LIBS ...): a test that runs the built `softbench`
 # program (so it is built first), labelled sim (the program simulates).
@@ -24,6 +24,9 @@ if(SOFTBENCH_BUILD_SIM)
   # Every row of docs/bad-input.md through the real program (the test reads the table).
   softbench_add_program_test(apps_bad_input_cli_test SOURCES bad_input_cli_test.cc
     LIBS softbench::common softbench::dataset softbench::learning ${OpenCV_LIBS})
+  # Every output flag of every command pointed at that command's inputs: refused, inputs unchanged.
+  softbench_add_program_test(apps_output_safety_cli_test SOURCES output_safety_cli_test.cc
+    LIBS softbench::common softbench::dataset)
   # Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
   softbench_add_program_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 // a fixture without a row, or a message that differs fails the test.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -141,9 +142,98 @@ std::string FirstFrame(const fs::path& ds) { return ReadFile(dataset::DatasetPat
 
 using Fixture = std::function<void(const fs::path& t, const fs::path& ds)>;
 
+// A JSON array nested 100 000 deep: the depth that overflowed the stack while a message dumped it.
+std::string DeeplyNested() { return std::string(100000, '[') + std::string(100000, ']'); }
+
+// Replaces the first row's x (or y) of a track.csv copied to $T.
+void EditFirstTrackRow(const fs::path& t, const fs::path& ds, const std::string& pattern, const std::string& to) {
+  fs::copy(ds / "track.csv", t / "track.csv");
+  EditRows(t / "track.csv", [&](int r, const std::string& line) {
+    return r == 0 ? std::regex_replace(line, std::regex(pattern), to) : line;
+  });
+}
+
+// Issue 17's bad inputs (hostile sizes and nesting, devices, absurd numbers, outputs over inputs).
+std::map<std::string, Fixture> HardeningFixtures() {
+  const std::string scene_prefix = R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "script": {"cycles": [{}]}, )";
+  return {
+      {"scene-is-a-device", {}}, {"model-is-a-device", {}}, {"video-is-a-device", {}}, {"fps-too-low", {}},
+      {"fps-nan", {}}, {"negative-lighting-drift", {}}, {"negative-frames", {}}, {"node-spacing-nan", {}},
+      {"realign-inf", {}}, {"negative-max-nodes", {}}, {"compare-negative-frames", {}}, {"predict-negative-nodes", {}},
+      {"deep-nesting-scene",
+       [=](const fs::path& t, const fs::path&) { Write(t / "scene.json", scene_prefix + "\"render\": {\"fps\": " + DeeplyNested() + "}}"); }},
+      {"deep-nesting-dataset",
+       [](const fs::path& t, const fs::path& ds) {
+         Edit(CopyDataset(ds, t) / "dataset.json", "\"scene\": \"round_ball\"", "\"scene\": " + DeeplyNested());
+       }},
+      {"deep-nesting-model",
+       [](const fs::path& t, const fs::path&) { Write(t / "model.json", "{\"format\": " + DeeplyNested() + "}"); }},
+      {"deep-nesting-suite",
+       [](const fs::path& t, const fs::path&) { Write(t / "suite.json", "{\"name\": \"x\", \"frames\": " + DeeplyNested() + "}"); }},
+      {"deep-nesting-baseline",
+       [](const fs::path& t, const fs::path&) {
+         fs::copy_file(fs::path(SOFTBENCH_SOURCE_DIR) / "suites" / "ci.json", t / "suite.json");
+         Write(t / "suite.baseline.json", "{\"suite\": " + DeeplyNested() + "}");
+       }},
+      {"deep-nesting-sweep",
+       [](const fs::path& t, const fs::path&) { Write(t / "sweep.json", "{\"scenes\": [\"round_ball\"], \"seeds\": " + DeeplyNested() + "}"); }},
+      {"scene-too-large",
+       [](const fs::path& t, const fs::path&) {
+         Write(t / "scene.json", "{}");
+         fs::resize_file(t / "scene.json", std::uintmax_t{65} << 20);  // sparse: no disk space used
+       }},
+      {"scene-is-a-fifo", [](const fs::path& t, const fs::path&) { ASSERT_EQ(mkfifo((t / "scene.json").c_str(), 0600), 0); }},
+      {"frame-smaller-than-mask",
+       [](const fs::path& t, const fs::path& ds) {
+         cv::imwrite(dataset::DatasetPaths{CopyDataset(ds, t)}.Frame(0).string(), cv::Mat(60, 80, CV_8UC3, cv::Scalar::all(90)));
+       }},
+      {"mask-wrong-size",
+       [](const fs::path& t, const fs::path& ds) {
+         cv::imwrite(dataset::DatasetPaths{CopyDataset(ds, t)}.Mask(0).string(), cv::Mat(60, 80, CV_8UC1, cv::Scalar::all(255)));
+       }},
+      {"huge-track-coordinate",
+       [](const fs::path& t, const fs::path& ds) { EditFirstTrackRow(t, ds, "^0,0,[^,]*", "0,0,1e30"); }},
+      {"huge-track-coordinate-train",
+       [](const fs::path& t, const fs::path& ds) { EditFirstTrackRow(t, ds, "^0,0,([^,]*),[^,]*", "0,0,$1,-1e9"); }},
+      {"huge-contour-coordinate",
+       [](const fs::path& t, const fs::path& ds) {
+         EditRows(CopyDataset(ds, t) / "truth" / "contours.csv", [](int r, const std::string& line) {
+           return r == 0 ? std::regex_replace(line, std::regex("^0,[^,]*"), "0,1e30") : line;
+         });
+       }},
+      {"huge-sensor",
+       [](const fs::path& t, const fs::path& ds) {
+         EditRows(CopyDataset(ds, t) / "sensors.csv",
+                  [](int r, const std::string& line) { return r == 0 ? ReplaceLastCell(line, "1e30") : line; });
+       }},
+      {"predict-csv-huge-frame",
+       [](const fs::path& t, const fs::path&) { Write(t / "s.csv", "frame,p1,p2,p3,f1,f2,f3\n1e30,1200,1300,1250,204,160,171\n"); }},
+      {"overlay-is-dataset", [](const fs::path& t, const fs::path& ds) { CopyDataset(ds, t); }},
+      {"overlay-is-frames", [](const fs::path& t, const fs::path& ds) { CopyDataset(ds, t); }},
+      {"compare-out-holds-model",
+       [](const fs::path& t, const fs::path& ds) {
+         fs::create_directories(t / "m");
+         fs::copy_file(ds / "model.json", t / "m" / "model.json");
+       }},
+      {"json-over-track", [](const fs::path& t, const fs::path& ds) { fs::copy(ds / "track.csv", t / "track.csv"); }},
+      {"track-out-in-frames", [](const fs::path& t, const fs::path& ds) { CopyDataset(ds, t); }},
+      {"train-out-is-sensors", [](const fs::path& t, const fs::path& ds) { CopyDataset(ds, t); }},
+      {"force-foreign-folder", [](const fs::path& t, const fs::path&) { Write(t / "out" / "precious.txt", "keep me"); }},
+      {"scene-name-traversal",
+       [=](const fs::path& t, const fs::path&) { Write(t / "scene.json", scene_prefix + "\"name\": \"../../escape\"}"); }},
+      {"scene-name-slash",
+       [=](const fs::path& t, const fs::path&) { Write(t / "scene.json", scene_prefix + "\"name\": \"a/b\"}"); }},
+      {"dataset-object-traversal",
+       [](const fs::path& t, const fs::path& ds) {
+         Edit(CopyDataset(ds, t) / "dataset.json", "\"object\": \"round_ball\"", "\"object\": \"../x\"");
+       }},
+  };
+}
+
 // Makes each row's bad input under $T (the row's own folder); $DS is the valid dataset.
 const std::map<std::string, Fixture>& Fixtures() {
-  static const std::map<std::string, Fixture> fixtures = {
+  static const std::map<std::string, Fixture> fixtures = [] {
+    std::map<std::string, Fixture> all = {
       // Flags and names only: nothing to make.
       {"unknown-scene", {}}, {"size-not-wxh", {}}, {"size-overflow", {}}, {"size-too-big", {}},
       {"zero-frames", {}}, {"unknown-flag", {}}, {"no-subcommand", {}}, {"missing-scene-file", {}},
@@ -286,7 +376,10 @@ const std::map<std::string, Fixture>& Fixtures() {
            return r == 0 ? std::regex_replace(line, std::regex("^0,"), "99,") : line;
          });
        }},
-  };
+    };
+    all.merge(HardeningFixtures());
+    return all;
+  }();
   return fixtures;
 }
 

@@ -110,9 +110,15 @@ TEST(GenerateCliTest, RefusesANonEmptyFolderWithoutForceAndKeepsIt) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("exists and is not empty (use --force"));
   EXPECT_EQ(ReadFile(out / "precious.txt"), "keep me");
-  EXPECT_EQ(Softbench("generate --frames 2 --size 160x120 --force --out " + out.string()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(out / "precious.txt"));
-  EXPECT_TRUE(fs::exists(out / "dataset.json"));
+  // --force replaces only a folder softbench wrote (tests/apps/output_safety_cli_test.cc tries more).
+  const CliRun forced = Softbench("generate --frames 2 --size 160x120 --force --out " + out.string());
+  EXPECT_EQ(forced.exit_code, 2);
+  EXPECT_THAT(forced.output, HasSubstr("not written by softbench"));
+  EXPECT_EQ(ReadFile(out / "precious.txt"), "keep me");
+  const fs::path ours = Fresh("ours");
+  ASSERT_EQ(Softbench("generate --frames 2 --size 160x120 --out " + ours.string()).exit_code, 0);
+  EXPECT_EQ(Softbench("generate --frames 3 --size 160x120 --force --out " + ours.string()).exit_code, 0);
+  EXPECT_TRUE(fs::exists(ours / "frames" / "000002.png"));
 }
 
 TEST(GenerateCliTest, UnwritableFolderIsOneClearLine) {

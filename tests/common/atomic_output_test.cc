@@ -55,9 +55,24 @@ TEST_F(AtomicOutputTest, RefusesNonEmptyWithoutForceAndKeepsIt) {
   EXPECT_THAT([&] { AtomicOutputDir dir(out, false); },
               ThrowsMessage<InputError>(HasSubstr("exists and is not empty (use --force")));
   EXPECT_TRUE(fs::exists(out / "keep.txt"));
+  // Not written by softbench: --force does not replace it either.
+  EXPECT_THAT([&] { AtomicOutputDir dir(out, true); },
+              ThrowsMessage<InputError>(HasSubstr("not written by softbench (no .softbench-output in it)")));
+  EXPECT_TRUE(fs::exists(out / "keep.txt"));
+}
+
+TEST_F(AtomicOutputTest, ForceReplacesAFolderWithTheMarkerThatCommitWrites) {
+  const fs::path out = root_ / "ds";
+  {
+    AtomicOutputDir first(out, false);
+    std::ofstream(first.staging() / "old.txt") << "old";
+    first.Commit();
+  }
+  EXPECT_TRUE(fs::is_regular_file(out / kOutputMarkerFile));
   AtomicOutputDir forced(out, true);
   forced.Commit();
-  EXPECT_FALSE(fs::exists(out / "keep.txt"));
+  EXPECT_FALSE(fs::exists(out / "old.txt"));
+  EXPECT_TRUE(fs::is_regular_file(out / kOutputMarkerFile));
 }
 
 TEST_F(AtomicOutputTest, RefusesMissingParent) {

@@ -231,3 +231,37 @@ TEST(DatasetTest, CsvIdsAndFramesMustFitAnInt) {
 
 }  // namespace
 }  // namespace softbench::dataset
+
+namespace softbench::dataset {
+namespace {
+
+TEST(DatasetTest, TrackCoordinatesBeyondTenImageSizesAreRejectedWithTheLine) {
+  const std::string header = "frame,node,x,y\n";
+  const ImageSize image{160, 120};
+  EXPECT_NO_THROW(ParseTrack(header + "0,0,-1600,1200\n", "t.csv", -1, image));
+  EXPECT_THAT([&] { ParseTrack(header + "0,0,1e30,1\n", "t.csv", -1, image); },
+              ThrowsMessage<InputError>(HasSubstr("t.csv line 2: x = 1e+30, expected within +-1600 px")));
+  EXPECT_THAT([&] { ParseTrack(header + "0,0,1,1\n0,1,1,1201\n", "t.csv", -1, image); },
+              ThrowsMessage<InputError>(HasSubstr("t.csv line 3: y = 1201, expected within +-1200 px")));
+  // Without an image size, the absolute bound (float -> int conversions stay defined).
+  EXPECT_NO_THROW(ParseTrack(header + "0,0,5000,1\n", "t.csv"));
+  EXPECT_THROW(ParseTrack(header + "0,0,1e30,1\n", "t.csv"), InputError);
+}
+
+TEST(DatasetTest, AbsurdSensorCountsAreRejectedWithTheLine) {
+  const std::string header = "frame,time_s,p1,p2,p3,spread,f1,f2,f3\n";
+  EXPECT_NO_THROW(ParseSensors(header + "0,0,1200,1300,1250,0,204,160,171\n", "s.csv"));
+  EXPECT_THAT([&] { ParseSensors(header + "0,0,1200,1300,1250,0,204,160,1e30\n", "s.csv"); },
+              ThrowsMessage<InputError>(HasSubstr("s.csv line 2: column f3 = 1e+30, expected within +-2147483648 counts")));
+  EXPECT_THAT([&] { ParseSensors(header + "0,0,-3e9,1300,1250,0,204,160,171\n", "s.csv"); },
+              ThrowsMessage<InputError>(HasSubstr("column p1 = -3000000000")));
+}
+
+TEST(DatasetTest, DeeplyNestedDatasetJsonIsRejectedWithoutCrashing) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_THAT([&] { ParseInfo("{\"format\": " + deep + "}", "dataset.json"); },
+              ThrowsMessage<InputError>(HasSubstr("dataset.json: JSON nested deeper than 64 levels")));
+}
+
+}  // namespace
+}  // namespace softbench::dataset

@@ -90,7 +90,7 @@ TEST(SceneTest, ImpossibleValuesNameTheField) {
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [-0.04, 0.04, 0.04]}, "script": {"cycles": [{"peak_deg": 20}]}})"),
               HasSubstr("bad.json: object.size_m[0] = -0.04, expected in (0.005, 0.15] m"));
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "render": {"fps": 0}, "script": {"cycles": [{"peak_deg": 20}]}})"),
-              HasSubstr("render.fps = 0, expected in (0, 240]"));
+              HasSubstr("render.fps = 0, expected in [1, 240]"));
   EXPECT_THAT(Message(R"({"object": {"name": "x", "shape": "torus", "size_m": [0.04, 0.04, 0.04]}, "script": {"cycles": [{"peak_deg": 20}]}})"),
               HasSubstr("object.shape = 'torus', expected ellipsoid, box or cylinder"));
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "render": {"width": 1920}, "script": {"cycles": [{"peak_deg": 20}]}})"),

@@ -1,0 +1,24 @@
+#include "apps/flag_checks.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "common/csv.h"
+
+namespace softbench::apps {
+
+CLI::Validator FiniteIn(double min, double max) {
+  const std::string range = "[" + FormatCsvNumber(min) + ", " + FormatCsvNumber(max) + "]";
+  return CLI::Validator(
+      [min, max, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool number = !text.empty() && end == text.c_str() + text.size();
+        if (number && std::isfinite(v) && v >= min && v <= max) return "";
+        return "value " + text + ", expected a finite number in " + range;
+      },
+      "NUMBER in " + range);
+}
+
+}  // namespace softbench::apps

@@ -1,0 +1,11 @@
+#pragma once
+// Range checks of numeric command-line flags, shared by every subcommand.
+#include <CLI/CLI.hpp>
+
+namespace softbench::apps {
+
+// Accepts a finite number in [min, max]. CLI::Range is not enough: every comparison with NaN is
+// false, so it lets "nan" through, and "inf" passes an unbounded side.
+CLI::Validator FiniteIn(double min, double max);
+
+}  // namespace softbench::apps

@@ -1,0 +1,97 @@
+// The bounded reading layer: ReadFile (common/input_file.h), ParseJson (common/json_input.h) and the
+// output guard (common/output_guard.h).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string>
+
+#include "common/atomic_output.h"
+#include "common/error.h"
+#include "common/json_input.h"
+#include "common/output_guard.h"
+
+namespace softbench {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+class InputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("softbench_input_" + std::to_string(getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+};
+
+std::string Nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+
+TEST_F(InputTest, ReadFileRefusesDevicesFifosAndFilesOverTheLimit) {
+  EXPECT_THAT([] { ReadFile("/dev/zero"); }, ThrowsMessage<InputError>(HasSubstr("/dev/zero: not a regular file")));
+  const fs::path fifo = root_ / "fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THAT([&] { ReadFile(fifo); }, ThrowsMessage<InputError>(HasSubstr("fifo: not a regular file")));
+  WriteFileAtomically(root_ / "f.txt", std::string(2000, 'x'));
+  EXPECT_EQ(ReadFile(root_ / "f.txt", 2000).size(), 2000u);
+  EXPECT_THAT([&] { ReadFile(root_ / "f.txt", 1999); },
+              ThrowsMessage<InputError>(HasSubstr("f.txt: larger than 1999 bytes, the limit for this kind of file")));
+  EXPECT_THAT([&] { ReadFile(root_); }, ThrowsMessage<InputError>(HasSubstr("is a folder, expected a file")));
+  EXPECT_THAT([&] { ReadFile(root_ / "none"); }, ThrowsMessage<InputError>(HasSubstr("cannot open (missing")));
+}
+
+TEST(JsonInputTest, RefusesNestingBeyondTheLimitBeforeBuildingTheValue) {
+  EXPECT_NO_THROW(ParseJson(Nested(kMaxJsonDepth), "ok.json"));
+  EXPECT_THAT([] { ParseJson(Nested(kMaxJsonDepth + 1), "f.json"); },
+              ThrowsMessage<InputError>(HasSubstr("f.json: JSON nested deeper than 64 levels")));
+  // The depth that overflowed the stack, inside an object as a field of the wrong type would be.
+  EXPECT_THAT([] { ParseJson("{\"fps\": " + Nested(100000) + "}", "deep.json"); },
+              ThrowsMessage<InputError>(HasSubstr("deep.json: JSON nested deeper than 64 levels")));
+  // Syntax errors stay nlohmann's, for each reader to word.
+  EXPECT_THROW(ParseJson("{\"a\": [1, 2", "cut.json"), nlohmann::json::exception);
+}
+
+TEST(JsonInputTest, MessagesShowAShortValue) {
+  EXPECT_EQ(JsonForMessage(nlohmann::json(5)), "5");
+  const std::string shown = JsonForMessage(nlohmann::json(std::string(1000, 'a')));
+  EXPECT_EQ(shown.size(), 60u);
+  EXPECT_THAT(shown, ::testing::EndsWith("..."));
+}
+
+TEST_F(InputTest, OutputGuardRefusesAnOutputThatIsHoldsOrLiesInsideAnInput) {
+  const fs::path ds = root_ / "ds";
+  fs::create_directories(ds / "frames");
+  const std::vector<fs::path> inputs = {ds / "frames", ds / "sensors.csv"};
+  EXPECT_THAT([&] { CheckOutputSparesInputs(ds / "frames", inputs, "--overlay"); },
+              ThrowsMessage<InputError>(HasSubstr("is an input of this command")));
+  EXPECT_THAT([&] { CheckOutputSparesInputs(ds, inputs, "--overlay"); },
+              ThrowsMessage<InputError>(HasSubstr("holds the input")));
+  EXPECT_THAT([&] { CheckOutputSparesInputs(ds / "frames" / "x.png", inputs, "--out"); },
+              ThrowsMessage<InputError>(HasSubstr("lies inside the input")));
+  // Another spelling of the same place: "..", a trailing slash, a symbolic link.
+  EXPECT_THROW(CheckOutputSparesInputs(ds / "frames" / ".." / "sensors.csv", inputs, "--out"), InputError);
+  EXPECT_THROW(CheckOutputSparesInputs(ds.string() + "/frames/", inputs, "--out"), InputError);
+  fs::create_directory_symlink(ds, root_ / "link");
+  EXPECT_THROW(CheckOutputSparesInputs(root_ / "link" / "frames", inputs, "--out"), InputError);
+  // Beside the inputs is fine, also inside the dataset folder itself (not an input here).
+  EXPECT_NO_THROW(CheckOutputSparesInputs(ds / "track.csv", inputs, "--out"));
+  EXPECT_NO_THROW(CheckOutputSparesInputs(ds / "frames2", inputs, "--out"));
+  EXPECT_NO_THROW(CheckOutputsSpareInputs({{"--json", ""}, {"--out", ds / "overlay"}}, inputs));
+}
+
+TEST(OutputGuardTest, SafePathComponents) {
+  for (const char* ok : {"round_ball", "a.b-c_1", "X"}) EXPECT_TRUE(IsSafePathComponent(ok)) << ok;
+  for (const char* bad : {"", ".", "..", "../x", "a/b", ".hidden", "a b", "a\\b", "x\n"}) {
+    EXPECT_FALSE(IsSafePathComponent(bad)) << bad;
+  }
+  EXPECT_FALSE(IsSafePathComponent(std::string(101, 'a')));
+}
+
+}  // namespace
+}  // namespace softbench
