@@ -9,9 +9,10 @@
 namespace softbench {
 
 // Size limits per kind of file; far above anything softbench writes (a 1500-frame 640x480 track.csv
-// is ~10 MB, a model a few MB), far below what would exhaust memory.
+// is ~10 MB, a model a few MB), below what would exhaust memory (a CSV table holds ~8 bytes per
+// character of its file once parsed).
 inline constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t{64} << 20;   // scene, dataset.json, model, suite
-inline constexpr std::uintmax_t kMaxDataFileBytes = std::uintmax_t{1} << 30;    // CSV tables, images
+inline constexpr std::uintmax_t kMaxDataFileBytes = std::uintmax_t{256} << 20;  // CSV tables, images
 
 // Reads a whole regular file of at most `max_bytes`. Throws InputError naming the file when it is
 // missing or unreadable, a folder, not a regular file (device, FIFO, socket), or larger than the limit.

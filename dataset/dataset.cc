@@ -144,15 +144,14 @@ std::string Join(const std::vector<double>& values) {
 // One pixel coordinate (track node, contour point, marker) against the bounds of dataset.h; `extent`
 // is the image's width or height along that axis, when known.
 void CheckPixelCoordinate(double v, const char* axis, std::optional<int> extent, const std::string& where) {
-  const double limit = extent ? kTrackCoordinateImageSizes * *extent : kMaxTrackCoordinate_px;
+  const double limit = extent ? kPixelCoordinateImageSizes * *extent : kMaxPixelCoordinate_px;
   if (std::fabs(v) <= limit) return;
-  const std::string why = extent ? " (" + FormatCsvNumber(kTrackCoordinateImageSizes) + " x the image's " +
+  const std::string why = extent ? " (" + FormatCsvNumber(kPixelCoordinateImageSizes) + " x the image's " +
                                        (axis[0] == 'x' ? "width " : "height ") + std::to_string(*extent) + " px)"
                                  : "";
   throw InputError(where + ": " + axis + " = " + FormatCsvNumber(v) + ", expected within +-" + FormatCsvNumber(limit) +
                    " px" + why);
 }
-
 
 }  // namespace
 

@@ -195,11 +195,12 @@ struct ImageSize {
   int width = 0;   // px, > 0
   int height = 0;  // px, > 0
 };
-// Track nodes may lie off the image (a contour partly out of view), but no farther than this many
-// image sizes from the origin; without a known image size, no farther than kMaxTrackCoordinate_px.
-// Absurd values (1e30) would make the float->int conversions of the metrics undefined.
-inline constexpr double kTrackCoordinateImageSizes = 10;
-inline constexpr double kMaxTrackCoordinate_px = 1e6;
+// Pixel coordinates read from files (track nodes; truth contours and points) may lie off the image (a
+// contour partly out of view), but no farther than this many image sizes from the origin; without a
+// known image size, no farther than kMaxPixelCoordinate_px. Absurd values (1e30) would make the
+// float->int conversions of the metrics undefined.
+inline constexpr double kPixelCoordinateImageSizes = 10;
+inline constexpr double kMaxPixelCoordinate_px = 1e6;
 
 // track.csv. Every frame 0..n-1 must be present with the same node ids 0..node_count-1; x,y may be
 // NaN only on kLost frames and lie within the bounds above. `expected_frames` < 0 accepts any count.

@@ -8,9 +8,17 @@
 
 namespace softbench::dataset {
 
+// How a file reaches the disk.
+enum class FileWrite {
+  kAtomic,     // through a temporary sibling and a rename: `path` is whole or as it was
+  kInStaging,  // straight to `path`, inside a staging folder that is itself renamed into place (a
+               // temporary sibling left by a killed process would end up in the resumed dataset)
+};
+
 // Writes `image` to `path` in the format its extension names (.png, .jpg), with OpenCV's imwrite
-// `params`. Throws InputError naming the file when it cannot be encoded or written; `path` is then
-// left as it was.
-void WriteImageFile(const std::filesystem::path& path, const cv::Mat& image, const std::vector<int>& params = {});
+// `params`. Throws InputError naming the file when it cannot be encoded or written (every write and
+// the close are checked; a partial kInStaging file is removed).
+void WriteImageFile(const std::filesystem::path& path, const cv::Mat& image, const std::vector<int>& params = {},
+                    FileWrite mode = FileWrite::kAtomic);
 
 }  // namespace softbench::dataset

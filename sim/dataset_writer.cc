@@ -28,7 +28,7 @@ namespace {
 constexpr const char* kCheckpointFile = "resume.json";  // inside the staging folder only
 
 void WritePng(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  dataset::WriteImageFile(path, image, params);
+  dataset::WriteImageFile(path, image, params, dataset::FileWrite::kInStaging);
 }
 
 // Fixed compression settings keep the bytes identical from run to run.

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/atomic_output.h"
 #include "common/error.h"
 
 namespace softbench::dataset {
@@ -29,6 +30,11 @@ TEST(ImageFileTest, WritesTheImageWholeOrNothingWithTheFileInTheError) {
   EXPECT_THAT([&] { WriteImageFile(dir / "c.xyz", image); },
               ThrowsMessage<InputError>(HasSubstr("c.xyz: cannot encode the image")));
   EXPECT_FALSE(fs::exists(dir / "c.xyz"));
+  // Inside a staging folder: no temporary sibling, the same bytes.
+  WriteImageFile(dir / "d.png", image, {}, FileWrite::kInStaging);
+  EXPECT_EQ(ReadFile(dir / "d.png"), ReadFile(dir / "a.png"));
+  EXPECT_THAT([&] { WriteImageFile(dir / "none" / "e.png", image, {}, FileWrite::kInStaging); },
+              ThrowsMessage<InputError>(HasSubstr("none/e.png: cannot open for writing")));
   fs::remove_all(dir);
 }
 

@@ -12,7 +12,7 @@ namespace sd = softbench::dataset;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 2) return 0;
-  const int kind = data[0] % 7;
+  const int kind = data[0] % 8;
   const int frames = data[1] == 0 ? -1 : data[1];
   const std::string text(reinterpret_cast<const char*>(data) + 2, size - 2);
   const int frame_count = frames < 0 ? 8 : frames;  // contours and points need one
@@ -43,8 +43,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 5:
       softbench::fuzz::AcceptsOrRejectsCleanly("state.csv", [&] { sd::ParseState(text, "state.csv", frames); });
       break;
-    default:
+    case 6:
       softbench::fuzz::AcceptsOrRejectsCleanly("grid.csv", [&] { sd::ParseLabeledPoints(text, "grid.csv", frame_count); });
+      break;
+    default:
+      // track.csv of a dataset whose frame size is known (eval, train, compare): coordinates bounded by it.
+      softbench::fuzz::AcceptsOrRejectsCleanly("track.csv", [&] { sd::ParseTrack(text, "track.csv", frames, sd::ImageSize{160, 120}); });
       break;
   }
   return 0;
