@@ -141,11 +141,12 @@ ManifestCheck VerifyDataset(const fs::path& root) {
     }
   }
 
-  // Files nobody listed: notes (a track.csv or overlay put in the dataset later is normal).
+  // Files nobody listed: notes (a track.csv or overlay put in the dataset later is normal); the
+  // output marker is softbench's own bookkeeping, written when the folder is committed.
   for (fs::recursive_directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
     if (!it->is_regular_file()) continue;
     const std::string rel = fs::relative(it->path(), root).generic_string();
-    if (rel != kManifestFile && !listed.count(rel)) check.unlisted.push_back(rel);
+    if (rel != kManifestFile && rel != kOutputMarkerFile && !listed.count(rel)) check.unlisted.push_back(rel);
   }
   std::sort(check.unlisted.begin(), check.unlisted.end());
   return check;

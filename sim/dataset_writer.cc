@@ -12,6 +12,7 @@
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_input.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/manifest.h"
@@ -123,7 +124,7 @@ std::optional<Checkpoint> ReadCheckpoint(const fs::path& staging) {
   std::error_code ec;
   if (!fs::exists(staging / kCheckpointFile, ec)) return std::nullopt;
   try {
-    const json j = json::parse(ReadFile(staging / kCheckpointFile));
+    const json j = ParseJson(ReadFile(staging / kCheckpointFile, kMaxJsonFileBytes), kCheckpointFile);
     Checkpoint c;
     c.run = j.at("run");
     c.frames_done = j.at("frames_done").get<int>();

@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/progress_bar.h"
+#include "dataset/image_file.h"
 #include "vision/frame_source.h"
 #include "vision/hsv_threshold.h"
 #include "vision/metrics.h"
@@ -234,13 +235,13 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
     if (!options.overlay_dir.empty()) {
       cv::Mat pic = frame.clone();
       DrawTrackedNodes(tf, r.overlay_contour_prefix, &pic);
-      cv::imwrite((options.overlay_dir / dataset::FrameFileName(i)).string(), pic);
+      dataset::WriteImageFile(options.overlay_dir / dataset::FrameFileName(i), pic);
     }
     if (bar) bar->Update(i + 1);
   }
   if (bar) bar->Finish();
   if (!options.overlay_dir.empty()) {
-    cv::imwrite((options.overlay_dir / "trajectories.png").string(), DrawTrajectories(first_frame, track));
+    dataset::WriteImageFile(options.overlay_dir / "trajectories.png", DrawTrajectories(first_frame, track));
   }
 
   // The scores.
