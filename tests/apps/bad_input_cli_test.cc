@@ -25,6 +25,7 @@
 #include "common/atomic_output.h"
 #include "dataset/dataset.h"
 #include "learning/model_store.h"
+#include "tests/apps/dataset_fixtures.h"
 
 namespace softbench {
 namespace {
@@ -392,15 +393,7 @@ fs::path MakeValidDataset() {
   fs::create_directories(log);
   const ProgramRun gen = Softbench("generate --scene round_ball --frames 24 --size 160x120 --quiet --out " + ds.string(), log);
   EXPECT_EQ(gen.exit_code, 0) << gen.stderr_text;
-  const auto markers = dataset::ReadLabeledPoints(dataset::DatasetPaths{ds}.Markers(), 24);
-  dataset::Track track;
-  track.node_count = static_cast<int>(markers[0].size());
-  for (const auto& frame : markers) {
-    dataset::TrackFrame tf;
-    for (const auto& m : frame) tf.nodes.push_back(m.p);
-    track.frames.push_back(tf);
-  }
-  WriteFileAtomically(ds / "track.csv", dataset::TrackToCsv(track));
+  WriteFileAtomically(ds / "track.csv", dataset::TrackToCsv(TrackOfMarkers(ds, 24)));
   const ProgramRun train = Softbench("train " + ds.string() + " --hidden 2 --epochs 3 --out " + (ds / "model.json").string(), log);
   EXPECT_EQ(train.exit_code, 0) << train.stderr_text;
   return ds;

@@ -13,6 +13,7 @@
 #include "common/content_hash.h"
 #include "tests/apps/child_process.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/apps/dataset_fixtures.h"
 #include "tests/apps/scratch_paths.h"
 
 namespace softbench {
@@ -33,16 +34,6 @@ std::string Generate(int frames) {
   return "generate --quiet --scene round_ball --size 160x120 --seed 3 --frames " + std::to_string(frames);
 }
 const std::string kGenerate = Generate(30);
-
-// Frames saved so far by a generate writing `out` (its checkpoint), 0 before the first.
-int FramesSaved(const fs::path& out) {
-  try {
-    const fs::path checkpoint = AtomicOutputDir::ResumableStaging(out) / "resume.json";
-    return nlohmann::json::parse(ReadFile(checkpoint)).at("frames_done").get<int>();
-  } catch (const std::exception&) {
-    return 0;
-  }
-}
 
 TEST_F(FaultCliTest, SameGenerateTwiceGivesTheSameHash) {
   const fs::path a = Scratch("a"), b = Scratch("b");

@@ -15,6 +15,7 @@
 #include "common/atomic_output.h"
 #include "dataset/dataset.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/apps/dataset_fixtures.h"
 
 namespace softbench {
 namespace {
@@ -49,15 +50,7 @@ class OutputSafetyCliTest : public ::testing::Test {
     fs::create_directories(Root());
     const CliRun gen = Softbench("generate --scene round_ball --frames 12 --size 160x120 --quiet --out " + Ds().string());
     ASSERT_EQ(gen.exit_code, 0) << gen.output;
-    const auto markers = dataset::ReadLabeledPoints(dataset::DatasetPaths{Ds()}.Markers(), 12);
-    dataset::Track track;
-    track.node_count = static_cast<int>(markers[0].size());
-    for (const auto& frame : markers) {
-      dataset::TrackFrame tf;
-      for (const auto& m : frame) tf.nodes.push_back(m.p);
-      track.frames.push_back(tf);
-    }
-    WriteFileAtomically(Ds() / "track.csv", dataset::TrackToCsv(track));
+    WriteFileAtomically(Ds() / "track.csv", dataset::TrackToCsv(TrackOfMarkers(Ds(), 12)));
     fs::create_directories(Model().parent_path());
     const CliRun train = Softbench("train " + Ds().string() + " --hidden 2 --epochs 3 --out " + Model().string());
     ASSERT_EQ(train.exit_code, 0) << train.output;

@@ -12,6 +12,7 @@
 #include "common/content_hash.h"
 #include "tests/apps/child_process.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/apps/dataset_fixtures.h"
 #include "tests/apps/scratch_paths.h"
 
 namespace softbench {
@@ -35,15 +36,6 @@ void Damage(const fs::path& p) {
   std::string bytes = ReadFile(p);
   bytes[bytes.size() / 2] ^= 0x5a;
   WriteFileAtomically(p, bytes);
-}
-
-int FramesSaved(const fs::path& out) {
-  try {
-    const fs::path checkpoint = AtomicOutputDir::ResumableStaging(out) / "resume.json";
-    return nlohmann::json::parse(ReadFile(checkpoint)).at("frames_done").get<int>();
-  } catch (const std::exception&) {
-    return 0;
-  }
 }
 
 TEST_F(VerifyCliTest, AGeneratedDatasetVerifiesAndItsManifestIsSha256sumFormat) {
