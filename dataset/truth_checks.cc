@@ -68,22 +68,24 @@ std::vector<cv::Point> Placed(const std::vector<cv::Point>& contour, cv::Point2d
   return out;
 }
 
-// Hausdorff distance (paper eqs. 2–3) between two point sets, via distance transforms.
-double Hausdorff(const std::vector<cv::Point>& a, const std::vector<cv::Point>& b, cv::Size size) {
-  if (a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
-  auto directed = [&](const std::vector<cv::Point>& from, const std::vector<cv::Point>& to) {
-    cv::Mat target(size, CV_8U, cv::Scalar(255));
-    const cv::Rect inside(0, 0, size.width, size.height);
-    for (const cv::Point& p : to) if (inside.contains(p)) target.at<unsigned char>(p) = 0;
-    cv::Mat dist;
-    cv::distanceTransform(target, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    double worst = 0;
-    for (const cv::Point& p : from) {
-      if (inside.contains(p)) worst = std::max(worst, double(dist.at<float>(p)));
-    }
-    return worst;
-  };
-  return std::max(directed(a, b), directed(b, a));
+// Distance of every pixel of an image of `size` to the nearest of `points` (those inside it).
+cv::Mat DistanceTo(const std::vector<cv::Point>& points, cv::Size size) {
+  cv::Mat target(size, CV_8U, cv::Scalar(255));
+  const cv::Rect inside(0, 0, size.width, size.height);
+  for (const cv::Point& p : points) if (inside.contains(p)) target.at<unsigned char>(p) = 0;
+  cv::Mat dist;
+  cv::distanceTransform(target, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  return dist;
+}
+
+// Directed Hausdorff distance (paper eq. 3) from `from` to the point set whose DistanceTo map is given.
+double DirectedHausdorff(const std::vector<cv::Point>& from, const cv::Mat& distance_to) {
+  const cv::Rect inside(0, 0, distance_to.cols, distance_to.rows);
+  double worst = 0;
+  for (const cv::Point& p : from) {
+    if (inside.contains(p)) worst = std::max(worst, double(distance_to.at<float>(p)));
+  }
+  return worst;
 }
 
 // Shape change without rigid motion: the Hausdorff distance to the rest contour once the contour's
@@ -92,7 +94,7 @@ double Hausdorff(const std::vector<cv::Point>& a, const std::vector<cv::Point>& 
 // is the distance transform of the rest contour; the angle minimises the mean distance to it.
 double RigidlyAlignedHausdorff(const std::vector<cv::Point>& contour, const std::vector<cv::Point>& rest,
                                const cv::Mat& rest_distance) {
-  if (contour.empty()) return std::numeric_limits<double>::infinity();
+  if (contour.empty() || rest.empty()) return std::numeric_limits<double>::infinity();
   const cv::Point2d to = Centroid(rest);
   const cv::Rect inside(0, 0, rest_distance.cols, rest_distance.rows);
   auto misfit = [&](double deg) {
@@ -110,7 +112,10 @@ double RigidlyAlignedHausdorff(const std::vector<cv::Point>& contour, const std:
       if (m < best_misfit) best_misfit = m, best = deg;
     }
   }
-  return Hausdorff(Placed(contour, to, best), rest, rest_distance.size());
+  // Hausdorff distance (paper eq. 2) of the placed contour and the rest contour.
+  const std::vector<cv::Point> placed = Placed(contour, to, best);
+  return std::max(DirectedHausdorff(placed, rest_distance),
+                  DirectedHausdorff(rest, DistanceTo(placed, rest_distance.size())));
 }
 
 std::vector<double> Ranks(const std::vector<double>& v) {
@@ -350,9 +355,7 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   const cv::Size image_size(info.width, info.height);
   const cv::Mat rest = ReadMask(paths.Silhouette(0), image_size);
   const std::vector<cv::Point> rest_contour = OuterContour(rest);
-  cv::Mat rest_distance(rest.size(), CV_8U, cv::Scalar(255));
-  for (const cv::Point& p : rest_contour) rest_distance.at<unsigned char>(p) = 0;
-  cv::distanceTransform(rest_distance, rest_distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat rest_distance = DistanceTo(rest_contour, rest.size());
   const cv::Rect box = cv::boundingRect(rest);
   r.rest_width_px = std::min(box.width, box.height);
   if (r.rest_width_px <= 0) throw InputError(paths.Silhouette(0).string() + ": the object is not in the first frame");
