@@ -25,21 +25,6 @@ int BenchFrames() {
   return frames > 0 ? frames : 300;
 }
 
-void Add(const PhysicsProfile& p, PhysicsProfile* sum) {
-  sum->steps += p.steps;
-  sum->step_s += p.step_s;
-  sum->forward_s += p.forward_s;
-  sum->frame_forward_s += p.frame_forward_s;
-  sum->collision_s += p.collision_s;
-  sum->make_constraints_s += p.make_constraints_s;
-  sum->project_s += p.project_s;
-  sum->solver_s += p.solver_s;
-  sum->kinematics_s += p.kinematics_s + p.inertia_s + p.velocity_s + p.actuation_s + p.acceleration_s;
-  sum->solver_iterations += p.solver_iterations;
-  sum->contacts += p.contacts;
-  sum->constraints += p.constraints;
-}
-
 // MuJoCo's stages per camera frame, ms (`other_ms`: kinematics, inertia, velocity, actuation and
 // acceleration together), and per step the solver's iterations, contacts and constraints.
 void ReportPhysicsProfile(const PhysicsProfile& p, int frames, benchmark::State* state) {
@@ -50,7 +35,8 @@ void ReportPhysicsProfile(const PhysicsProfile& p, int frames, benchmark::State*
   state->counters["make_ms"] = p.make_constraints_s * per_frame_ms;
   state->counters["project_ms"] = p.project_s * per_frame_ms;
   state->counters["solver_ms"] = p.solver_s * per_frame_ms;
-  state->counters["other_ms"] = p.kinematics_s * per_frame_ms;
+  state->counters["other_ms"] =
+      (p.kinematics_s + p.inertia_s + p.velocity_s + p.actuation_s + p.acceleration_s) * per_frame_ms;
   state->counters["integrate_ms"] = p.integration_s() * per_frame_ms;
   state->counters["steps_per_frame"] = double(p.steps) / frames;
   state->counters["solver_iters"] = double(p.solver_iterations) / p.steps;
@@ -79,7 +65,7 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
     total.physics_s += sim.stage_times().physics_s;
     total.render_s += sim.stage_times().render_s;
     total.truth_s += sim.stage_times().truth_s;
-    Add(sim.physics_profile(), &physics);
+    physics += sim.physics_profile();
   }
   state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
   state.counters["realtime_x"] = benchmark::Counter(frames / scene.render.fps, benchmark::Counter::kIsRate);

@@ -13,6 +13,26 @@ mjtNum SecondsSinceStart() {
 
 }  // namespace
 
+PhysicsProfile& PhysicsProfile::operator+=(const PhysicsProfile& p) {
+  steps += p.steps;
+  step_s += p.step_s;
+  forward_s += p.forward_s;
+  frame_forward_s += p.frame_forward_s;
+  collision_s += p.collision_s;
+  make_constraints_s += p.make_constraints_s;
+  project_s += p.project_s;
+  solver_s += p.solver_s;
+  kinematics_s += p.kinematics_s;
+  inertia_s += p.inertia_s;
+  velocity_s += p.velocity_s;
+  actuation_s += p.actuation_s;
+  acceleration_s += p.acceleration_s;
+  solver_iterations += p.solver_iterations;
+  contacts += p.contacts;
+  constraints += p.constraints;
+  return *this;
+}
+
 void EnableMujocoTimers() { mjcb_time = SecondsSinceStart; }
 
 void ResetPhysicsTimers(mjData* d) { std::memset(d->timer, 0, sizeof(d->timer)); }

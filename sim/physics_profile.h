@@ -25,6 +25,9 @@ struct PhysicsProfile {
   long contacts = 0;              // summed over the steps
   long constraints = 0;           // summed over the steps
 
+  // Sums another run's profile into this one (several runs of one benchmark).
+  PhysicsProfile& operator+=(const PhysicsProfile& other);
+
   // What mj_step spends outside its mj_forward: the integrator and the checks.
   double integration_s() const { return step_s - (forward_s - frame_forward_s); }
 };
