@@ -27,20 +27,24 @@ bool IsInsidePath(const std::string& p) {
   return true;
 }
 
-// Files every dataset of `info` holds (relative paths), beyond what its manifest lists.
+// Files every dataset of `info` holds (relative paths), beyond what its manifest lists: the layout
+// of DatasetPaths, taken relative to the dataset's root.
 std::vector<std::string> RequiredFiles(const DatasetInfo& info) {
-  std::vector<std::string> files = {"dataset.json", "sensors.csv"};
-  for (int f = 0; f < info.frame_count; ++f) files.push_back("frames/" + FrameFileName(f));
+  const DatasetPaths relative{""};
+  std::vector<fs::path> files = {relative.Info(), relative.Sensors()};
+  for (int f = 0; f < info.frame_count; ++f) files.push_back(relative.Frame(f));
   if (info.has_truth) {
     for (int f = 0; f < info.frame_count; ++f) {
-      files.push_back("truth/mask/" + FrameFileName(f));
-      files.push_back("truth/silhouette/" + FrameFileName(f));
+      files.push_back(relative.Mask(f));
+      files.push_back(relative.Silhouette(f));
     }
-    for (const char* csv : {"truth/contours.csv", "truth/markers.csv", "truth/grid.csv", "truth/state.csv"}) {
+    for (const fs::path& csv : {relative.Contours(), relative.Markers(), relative.Grid(), relative.State()}) {
       files.push_back(csv);
     }
   }
-  return files;
+  std::vector<std::string> names;
+  for (const fs::path& f : files) names.push_back(f.generic_string());
+  return names;
 }
 
 }  // namespace
