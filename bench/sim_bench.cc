@@ -42,6 +42,8 @@ void ReportPhysicsProfile(const PhysicsProfile& p, int frames, benchmark::State*
   state->counters["solver_iters"] = double(p.solver_iterations) / p.steps;
   state->counters["contacts"] = double(p.contacts) / p.steps;
   state->counters["constraints"] = double(p.constraints) / p.steps;
+  state->counters["peak_contacts"] = p.peak_contacts;
+  state->counters["peak_constraints"] = p.peak_constraints;
 }
 
 void RunScene(benchmark::State& state, const std::string& name, bool render, bool truth) {

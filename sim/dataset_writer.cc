@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "common/atomic_output.h"
+#include "common/background_consumer.h"
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
@@ -289,8 +290,12 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
     }
   }
 
+  // Frames are encoded, hashed and written on a second thread while this one simulates and renders
+  // the next (its OpenGL context belongs to this thread). The writer alone touches the files, in frame
+  // order, so the bytes are those of a one-thread run; a frame counts as saved once its checkpoint is.
   ProgressBar bar(scene.render.frames, options.label.empty() ? "generate " + scene.name : options.label);
-  while (sim.Next(&rec)) {
+  int frames_saved = first_frame;
+  auto write_frame = [&](FrameRecord& rec) {
     const int f = rec.frame;
     const std::string name = dataset::FrameFileName(f);
     using dataset::PngKind;
@@ -312,9 +317,21 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
     bytes[dataset::kManifestFile] = manifest.Flush();
     WriteFileAtomically(out.staging() / kCheckpointFile,
                         json{{"run", run}, {"frames_done", f + 1}, {"bytes", bytes}}.dump() + "\n");
-    if (options.progress) bar.Update(f + 1);
-    if (stopped() && f + 1 < scene.render.frames) return interrupted(f + 1);
+    frames_saved = f + 1;
+    if (options.progress) bar.Update(frames_saved);
+  };
+  {
+    // A few frames in flight hide the writer's jitter; memory stays a few frames' worth.
+    constexpr int kFramesInFlight = 4;
+    BackgroundConsumer<FrameRecord> writer(write_frame, kFramesInFlight);
+    while (sim.Next(&rec)) {
+      writer.Push(std::move(rec));
+      rec = FrameRecord();
+      if (stopped()) break;  // after the frame in progress
+    }
+    writer.Finish();  // every simulated frame is written (or the writer's error is thrown here)
   }
+  if (frames_saved < scene.render.frames) return interrupted(frames_saved);
   if (options.progress) bar.Finish();
   for (auto& c : csv) c->Close();
   WriteFileAtomically(paths.State(), dataset::StateToCsv(states));

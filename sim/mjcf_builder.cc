@@ -83,15 +83,19 @@ double RestingCentreZ(const ObjectSpec& o, double floor_z) {
 
 std::string SolverMjcf(const Scene& s, const ObjectSpec& o) {
   const int shell = ShellElementCount(ElementCounts(o));
-  // Constraint budget: every shell element carries 3 joints, one shape constraint and contacts;
-  // the default buffers silently drop constraints (DESIGN.md §3).
-  const int njmax = 6 * shell + 1500;
-  const int nconmax = 2 * shell + 500;
+  // Constraint budget: the shell holds about 3 constraint rows per element, each contact 4 (pyramidal
+  // cone); room for 250 contacts. The measured peaks (settling included, force levels up to the
+  // scene's limit) are 1564 rows and 91 contacts on long_blue_sponge, 1.4 and 6.6 times below these
+  // (docs/scenes.md, "Buffers"). The default buffers would silently drop constraints (DESIGN.md §3);
+  // these raise a warning that stops the run. Larger ones cost start-up: mjData holds an njmax x njmax
+  // matrix, zeroed twice per model (the compiler makes a data too).
+  const int njmax = 3 * shell + 1000;
+  const int nconmax = shell + 200;
   std::ostringstream x;
   x << "  <option timestep=\"" << V(s.timestep_s) << "\" solver=\"CG\""
     << " iterations=\"" << s.solver_iterations << "\" tolerance=\"" << V(s.solver_tolerance) << "\""
     << " cone=\"pyramidal\" noslip_iterations=\"0\"/>\n"
-    << "  <size njmax=\"" << njmax << "\" nconmax=\"" << nconmax << "\" nstack=\"3000000\"/>\n";
+    << "  <size njmax=\"" << njmax << "\" nconmax=\"" << nconmax << "\" nstack=\"1000000\"/>\n";
   return x.str();
 }
 

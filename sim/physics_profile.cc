@@ -1,5 +1,6 @@
 #include "sim/physics_profile.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -30,6 +31,9 @@ PhysicsProfile& PhysicsProfile::operator+=(const PhysicsProfile& p) {
   solver_iterations += p.solver_iterations;
   contacts += p.contacts;
   constraints += p.constraints;
+  peak_contacts = std::max(peak_contacts, p.peak_contacts);
+  peak_constraints = std::max(peak_constraints, p.peak_constraints);
+  peak_stack = std::max(peak_stack, p.peak_stack);
   return *this;
 }
 
@@ -58,6 +62,9 @@ PhysicsProfile ReadPhysicsProfile(const mjData* d, const PhysicsProfile& counted
   p.actuation_s = total(mjTIMER_ACTUATION);
   p.acceleration_s = total(mjTIMER_ACCELERATION);
   p.solver_s = total(mjTIMER_CONSTRAINT);
+  p.peak_contacts = d->maxuse_con;
+  p.peak_constraints = d->maxuse_efc;
+  p.peak_stack = d->maxuse_stack;
   return p;
 }
 

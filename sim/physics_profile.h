@@ -24,6 +24,11 @@ struct PhysicsProfile {
   long solver_iterations = 0;     // summed over the steps
   long contacts = 0;              // summed over the steps
   long constraints = 0;           // summed over the steps
+  // The most ever in use since the model's data was made (settling included): what the njmax,
+  // nconmax and nstack budgets of sim/mjcf_builder.cc must cover.
+  int peak_contacts = 0;
+  int peak_constraints = 0;
+  long peak_stack = 0;  // mjtNum slots
 
   // Sums another run's profile into this one (several runs of one benchmark).
   PhysicsProfile& operator+=(const PhysicsProfile& other);

@@ -3,3 +3,4 @@ softbench_add_test(common_atomic_output_test SOURCES atomic_output_test.cc LIBS 
 softbench_add_test(common_content_hash_test SOURCES content_hash_test.cc LIBS softbench::common)
 softbench_add_test(common_seeded_random_test SOURCES seeded_random_test.cc LIBS softbench::common)
 softbench_add_test(common_input_test SOURCES input_test.cc LIBS softbench::common)
+softbench_add_test(common_background_consumer_test SOURCES background_consumer_test.cc LIBS softbench::common)
