@@ -4,12 +4,18 @@
 // over physics, the figure of issue 2's "at most 50 %" goal. Every benchmark also reports MuJoCo's
 // own stage timers (collision, constraint build and projection, solver, integration; ms per frame)
 // and per step the solver's iterations, contacts and constraint rows: where each scene's cost goes.
-// Not run by CI.
+// generate/SCENE is `softbench generate` end to end (model build and settling, PNG and CSV writing on
+// the second thread, into a temporary folder): registered right after the scene's simulator cases so
+// that the two are measured minutes apart, not an hour. Not run by CI.
 //   build/bench/sim_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
 
+#include <unistd.h>
+
+#include "sim/dataset_writer.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
 
@@ -46,11 +52,16 @@ void ReportPhysicsProfile(const PhysicsProfile& p, int frames, benchmark::State*
   state->counters["peak_constraints"] = p.peak_constraints;
 }
 
-void RunScene(benchmark::State& state, const std::string& name, bool render, bool truth) {
+Scene BenchScene(const std::string& name) {
   Scene scene = LoadScene(ResolveScene(name, DefaultScenesDir()));
   scene.render.width = 320;
   scene.render.height = 240;
   scene.render.frames = BenchFrames();
+  return scene;
+}
+
+void RunScene(benchmark::State& state, const std::string& name, bool render, bool truth) {
+  const Scene scene = BenchScene(name);
   SimulatorOptions options;
   options.render = render;
   options.ground_truth = truth;
@@ -82,6 +93,24 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
   }
 }
 
+void RunGenerate(benchmark::State& state, const std::string& name) {
+  const Scene scene = BenchScene(name);
+  std::string scratch = (std::filesystem::temp_directory_path() / "softbench-bench-XXXXXX").string();
+  if (mkdtemp(scratch.data()) == nullptr) {
+    state.SkipWithError("cannot make a temporary folder");
+    return;
+  }
+  GenerateOptions options;
+  options.out_dir = std::filesystem::path(scratch) / name;
+  options.force = true;
+  options.progress = false;
+  options.seed = 1;
+  int frames = 0;
+  for (auto _ : state) frames += GenerateDataset(scene, options).frames;
+  std::filesystem::remove_all(scratch);
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+}
+
 void RegisterAll() {
   // llvmpipe renders on worker threads by default; one core means the calling thread only.
   setenv("LP_NUM_THREADS", "0", 0);
@@ -91,6 +120,8 @@ void RegisterAll() {
     benchmark::RegisterBenchmark(("physics+render/" + name).c_str(), [name](benchmark::State& s) { RunScene(s, name, true, false); })
         ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
     benchmark::RegisterBenchmark(("physics+render+truth/" + name).c_str(), [name](benchmark::State& s) { RunScene(s, name, true, true); })
+        ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+    benchmark::RegisterBenchmark(("generate/" + name).c_str(), [name](benchmark::State& s) { RunGenerate(s, name); })
         ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
   }
 }

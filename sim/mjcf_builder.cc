@@ -116,7 +116,7 @@ std::string ObjectBodyMjcf(const ObjectSpec& o, double centre_z) {
     << "\" inflate=\"" << V(o.skin_inflate_m) << "\" subgrid=\"2\"/>\n"
     << "        <geom type=\"sphere\" size=\"" << V(o.element_radius_m) << "\" mass=\"" << V(element_mass)
     << "\" friction=\"" << V(o.friction) << " 0.005 0.0001\" solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\""
-    << " condim=\"3\"/>\n"
+    << " condim=\"3\" contype=\"2\" conaffinity=\"1\"/>\n"
     // A high impedance makes the shape constraints stiff enough for the fingers to feel (the
     // default 0.9–0.95 leaves a foam ball that yields to a few newtons).
     << "        <joint kind=\"main\" solreffix=\"" << solref << "\" damping=\"0.002\""
