@@ -1,4 +1,4 @@
-set(SOFTBENCH_APP_SOURCES main.cc cmd_check.cc cmd_dataset.cc cmd_sheet.cc cmd_vision.cc cmd_learning.cc flag_checks.cc vision_options.cc stop_signal.cc)
+set(SOFTBENCH_APP_SOURCES main.cc cmd_check.cc cmd_dataset.cc cmd_sheet.cc cmd_vision.cc cmd_learning.cc flag_checks.cc parse_errors.cc vision_options.cc stop_signal.cc)
 set(SOFTBENCH_APP_LIBS softbench::common softbench::dataset softbench::vision softbench::learning
     CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 if(SOFTBENCH_BUILD_SIM)

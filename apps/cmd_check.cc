@@ -22,10 +22,15 @@ void AddCheckCommand(CLI::App& app) {
   cmd->add_option("--stride", a->stride, "Check every N-th frame's images")->capture_default_str();
   cmd->callback([a] {
     if (a->stride < 1) throw InputError("--stride = " + std::to_string(a->stride) + ", expected >= 1");
-    if (!a->json.empty()) CheckOutputSparesInputs(a->json, dataset::DatasetPaths{a->dataset}.Contents(), "--json");
+    const std::vector<NamedOutput> outputs = {{"--json", a->json}};
+    CheckOutputsSpareInputs(outputs, dataset::DatasetPaths{a->dataset}.Contents());
+    CheckOutputFilesWritable(outputs);
     const dataset::TruthReport r = dataset::CheckTruth(a->dataset, a->stride);
     std::fputs(r.ToText().c_str(), stdout);
-    if (!a->json.empty()) WriteFileAtomically(a->json, r.ToJson());
+    if (!a->json.empty()) {
+      WriteFileAtomically(a->json, r.ToJson());
+      std::printf("%s\n", WrittenLine(outputs).c_str());
+    }
   });
 }
 

@@ -550,8 +550,15 @@ void RunCompare(const CompareFlags& flags) {
     const double mean[3] = {n ? sums[0] / n : NAN, n ? sums[1] / n : NAN, n ? sums[2] / n : NAN};
     double tracked_mean[3];
     for (int i = 0; i < 3; ++i) tracked_mean[i] = tracked_n ? tracked_sums[i] / tracked_n : NAN;
-    std::printf("    %6.2f deg: %8.3f / %8.3f / %8.3f  (%d); tracked %8.3f / %8.3f / %8.3f  (%d)\n", unseen[level],
-                mean[0], mean[1], mean[2], n, tracked_mean[0], tracked_mean[1], tracked_mean[2], tracked_n);
+    // A level can get no query: its cycle lies beyond the compared frames, or none of its frames squeezes.
+    const auto three = [](const double* m, int count) {
+      if (count == 0) return std::string("     n/a (no query)");
+      char text[64];
+      std::snprintf(text, sizeof text, "%8.3f / %8.3f / %8.3f  (%d)", m[0], m[1], m[2], count);
+      return std::string(text);
+    };
+    std::printf("    %6.2f deg: %s; tracked %s\n", unseen[level], three(mean, n).c_str(),
+                three(tracked_mean, tracked_n).c_str());
     const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     levels.push_back({{"peak_deg", unseen[level]},
                       {"queries", n},

@@ -167,8 +167,10 @@ void RunEval(const EvalFlags& flags) {
   // Nothing eval writes may replace the dataset, its frames or the track it scores.
   std::vector<fs::path> inputs = dataset::DatasetPaths{root}.Contents();
   inputs.push_back(options.track);
-  CheckOutputsSpareInputs({{"--overlay", flags.overlay}, {"--json", flags.json}, {"--per-frame", flags.per_frame}},
-                          inputs);
+  const std::vector<NamedOutput> outputs = {
+      {"--overlay", flags.overlay}, {"--json", flags.json}, {"--per-frame", flags.per_frame}};
+  CheckOutputsSpareInputs(outputs, inputs);
+  CheckOutputFilesWritable({outputs[1], outputs[2]});  // --overlay is made (a staging folder) right here
   std::unique_ptr<AtomicOutputDir> overlay;
   if (!flags.overlay.empty()) {
     overlay = std::make_unique<AtomicOutputDir>(flags.overlay, flags.force);
@@ -232,16 +234,18 @@ void RunEval(const EvalFlags& flags) {
     j["markers"] = {{"pairs", m.pairs},
                     {"mean_px", NumberOrNull(m.mean_px)},
                     {"displacement_mean_px", NumberOrNull(m.displacement_mean_px)},
-                    {"first_100_px", NumberOrNull(m.first_100_px)},
-                    {"last_100_px", NumberOrNull(m.last_100_px)},
-                    {"drift_px", NumberOrNull(m.last_100_px - m.first_100_px)}};
+                    {"window_frames", m.window_frames},
+                    {"first_window_px", NumberOrNull(m.first_window_px)},
+                    {"last_window_px", NumberOrNull(m.last_window_px)},
+                    {"drift_px", NumberOrNull(m.last_window_px - m.first_window_px)}};
   }
   if (ev.grid) {
     const vision::MarkerScore& g = *ev.grid;
     j["grid_markers"] = {{"pairs", g.pairs},
                          {"mean_px", NumberOrNull(g.mean_px)},
-                         {"first_100_px", NumberOrNull(g.first_100_px)},
-                         {"last_100_px", NumberOrNull(g.last_100_px)}};
+                         {"window_frames", g.window_frames},
+                         {"first_window_px", NumberOrNull(g.first_window_px)},
+                         {"last_window_px", NumberOrNull(g.last_window_px)}};
   }
 
   std::printf("%s (%s), %d frames, %dx%d\n", info.object.c_str(), root.filename().string().c_str(), frames, info.width,
@@ -267,17 +271,19 @@ void RunEval(const EvalFlags& flags) {
     const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
     const vision::TrackerTimes& ct = ev.chan_vese_times;
     const double cv_fit = chan_vese ? Ms(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
-    std::printf("  %-32s %12s %12s   (Chan-Vese / NG %.1fx)\n", "fit time per motion frame (ms)",
-                cell(Ms(nt.fit_s, moved), 4).c_str(), cell(cv_fit, 4).c_str(), ratio);
+    const std::string times_ratio = std::isfinite(ratio) ? "   (Chan-Vese / NG " + cell(ratio, 1) + "x)" : "";
+    std::printf("  %-32s %12s %12s%s\n", "fit time per motion frame (ms)", cell(Ms(nt.fit_s, moved), 4).c_str(),
+                cell(cv_fit, 4).c_str(), times_ratio.c_str());
     std::printf("  %-32s %12.4f\n", "NG pipeline per frame (ms)", TimesJson(nt)["per_frame_ms"].get<double>());
   }
   std::printf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);
   std::printf("  %-32s %12ld\n", "frames with node order swaps", ng_stats.swap_frames);
   if (ev.markers) {
     const vision::MarkerScore& m = *ev.markers;
-    std::printf("  per-marker error (px)            mean %.3f, first 100 frames %.3f, last 100 %.3f (drift %+.3f); "
+    std::printf("  per-marker error (px)            mean %.3f, first %d frames %.3f, last %d %.3f (drift %+.3f); "
                 "without the frame-0 offset %.3f\n",
-                m.mean_px, m.first_100_px, m.last_100_px, m.last_100_px - m.first_100_px, m.displacement_mean_px);
+                m.mean_px, m.window_frames, m.first_window_px, m.window_frames, m.last_window_px,
+                m.last_window_px - m.first_window_px, m.displacement_mean_px);
   }
   if (ev.grid) {
     std::printf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px, ev.grid->pairs);
@@ -295,6 +301,7 @@ void RunEval(const EvalFlags& flags) {
     }
     WriteFileAtomically(flags.per_frame, csv);
   }
+  if (const std::string wrote = WrittenLine(outputs); !wrote.empty()) std::printf("%s\n", wrote.c_str());
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "apps/commands.h"
+#include "apps/parse_errors.h"
 #include "common/error.h"
 #include "common/version.h"
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s (see softbench --help)\n", e.what());
+    std::fprintf(stderr, "error: %s\n", softbench::apps::ExplainParseError(app, e, argc, argv).c_str());
     return 2;
   } catch (const softbench::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

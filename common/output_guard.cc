@@ -1,5 +1,7 @@
 #include "common/output_guard.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <system_error>
 
@@ -52,6 +54,28 @@ void CheckOutputsSpareInputs(const std::vector<NamedOutput>& outputs, const std:
   for (const NamedOutput& o : outputs) {
     if (!o.path.empty()) CheckOutputSparesInputs(o.path, inputs, o.label);
   }
+}
+
+void CheckOutputFilesWritable(const std::vector<NamedOutput>& outputs) {
+  for (const NamedOutput& o : outputs) {
+    if (o.path.empty()) continue;
+    std::error_code ec;
+    const fs::path folder = o.path.has_parent_path() ? o.path.parent_path() : fs::path(".");
+    const std::string where = o.label + " " + o.path.string();
+    if (fs::is_directory(o.path, ec)) throw InputError(where + ": is a folder, expected a file name");
+    if (!fs::is_directory(folder, ec)) throw InputError(where + ": folder " + folder.string() + " does not exist");
+    if (::access(folder.c_str(), W_OK) != 0) {
+      throw InputError(where + ": folder " + folder.string() + " is not writable");
+    }
+  }
+}
+
+std::string WrittenLine(const std::vector<NamedOutput>& outputs) {
+  std::string line;
+  for (const NamedOutput& o : outputs) {
+    if (!o.path.empty()) line += (line.empty() ? "wrote " : ", ") + o.path.string();
+  }
+  return line;
 }
 
 }  // namespace softbench

@@ -21,6 +21,13 @@ struct NamedOutput {
 // Every output of a command against every input, before anything is written.
 void CheckOutputsSpareInputs(const std::vector<NamedOutput>& outputs, const std::vector<std::filesystem::path>& inputs);
 
+// Before the work starts: each output file's folder exists and may be written, and the file is not a
+// folder. Without it a typo in --json ended a long run with "cannot open for writing" and nothing.
+void CheckOutputFilesWritable(const std::vector<NamedOutput>& outputs);
+
+// "wrote A, B" (the paths, in order) for the outputs that were asked for; "" when none was.
+std::string WrittenLine(const std::vector<NamedOutput>& outputs);
+
 // True when a name read from a file may become one component of a path (an output folder, a cache
 // entry, a model file): letters, digits, '_', '.' and '-' only, 1..100 characters, not starting
 // with '.' (so never "..", a hidden file or a path with a '/').

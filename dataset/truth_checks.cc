@@ -133,7 +133,7 @@ std::vector<double> Ranks(const std::vector<double>& v) {
 }
 
 double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  if (x.size() < 3) return 0;
+  if (x.size() < 3) return std::numeric_limits<double>::quiet_NaN();  // not measured
   const std::vector<double> rx = Ranks(x), ry = Ranks(y);
   const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / rx.size();
   const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / ry.size();
@@ -143,7 +143,8 @@ double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
     sxx += (rx[i] - mx) * (rx[i] - mx);
     syy += (ry[i] - my) * (ry[i] - my);
   }
-  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0;
+  // A constant series has no ranks to correlate: undefined, not 0.
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double HueDistance(double a, double b) {
@@ -324,7 +325,7 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
       }
     }
     end_run();
-    if (r.loadings[f] == 0) r.loading_correlation_min[f] = 0;
+    if (r.loadings[f] == 0) r.loading_correlation_min[f] = std::numeric_limits<double>::quiet_NaN();
     r.contact_frames[f] = static_cast<int>(force.size());
     r.strain_force_correlation[f] = Spearman(force, strain);
     r.coupled_contact_frames[f] = static_cast<int>(coupled_force.size());
@@ -468,27 +469,42 @@ std::string TruthReport::ToJson() const {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+// One finger's Spearman per column; "n/a" where it was not measured (fewer than 3 frames, or a
+// closing of under 5) or is undefined (a constant series).
+std::string Correlations(const std::array<double, 3>& rho) {
+  std::string text;
+  for (double r : rho) {
+    char cell[16] = "n/a";
+    if (std::isfinite(r)) std::snprintf(cell, sizeof cell, "%.3f", r);
+    text += (text.empty() ? "" : " ") + std::string(cell);
+  }
+  return text;
+}
+
+}  // namespace
+
 std::string TruthReport::ToText() const {
   char b[2048];
   std::snprintf(b, sizeof b,
                 "frames                      %d\n"
                 "deformation (silhouette)    max %.1f px = %.1f%% of rest width %.0f px; after release %.1f%%\n"
                 "occlusion by the fingers    max %.1f%% of object pixels (frame %d)\n"
-                "strain vs tip force         Spearman %.3f %.3f %.3f over %d %d %d closing contact frames; reversals %d %d %d\n"
-                "  before breakaway          Spearman %.3f %.3f %.3f over %d %d %d contact frames\n"
-                "  each closing to its peak  lowest Spearman %.3f %.3f %.3f over %d %d %d closings\n"
+                "strain vs tip force         Spearman %s over %d %d %d closing contact frames; reversals %d %d %d\n"
+                "  before breakaway          Spearman %s over %d %d %d contact frames\n"
+                "  each closing to its peak  lowest Spearman %s over %d %d %d closings\n"
                 "encoders (coupled frames)   max error %.1f counts\n"
                 "TorqueSwitch                %d finger-frames broken away; proximal drift %.4f rad, distal gain %.3f rad\n"
                 "mask vs frame colour        %.2f%% of mask pixels agree\n"
                 "markers on mask boundary    %d markers; on the outline (%d of %d visible marker-frames): mean %.2f px, "
                 "95%% %.2f px, max %.2f px\n",
                 frames, max_deformation_px, 100 * max_deformation_frac, rest_width_px, 100 * final_deformation_frac,
-                100 * max_occlusion_frac, max_occlusion_frame, strain_force_correlation[0], strain_force_correlation[1],
-                strain_force_correlation[2], contact_frames[0], contact_frames[1], contact_frames[2], strain_reversals[0],
-                strain_reversals[1], strain_reversals[2], coupled_strain_force_correlation[0],
-                coupled_strain_force_correlation[1], coupled_strain_force_correlation[2], coupled_contact_frames[0],
-                coupled_contact_frames[1], coupled_contact_frames[2], loading_correlation_min[0], loading_correlation_min[1],
-                loading_correlation_min[2], loadings[0], loadings[1], loadings[2], encoder_max_error_counts,
+                100 * max_occlusion_frac, max_occlusion_frame, Correlations(strain_force_correlation).c_str(),
+                contact_frames[0], contact_frames[1], contact_frames[2], strain_reversals[0], strain_reversals[1],
+                strain_reversals[2], Correlations(coupled_strain_force_correlation).c_str(), coupled_contact_frames[0],
+                coupled_contact_frames[1], coupled_contact_frames[2], Correlations(loading_correlation_min).c_str(),
+                loadings[0], loadings[1], loadings[2], encoder_max_error_counts,
                 breakaway_frames,
                 breakaway_proximal_drift_rad, breakaway_distal_gain_rad, 100 * mask_color_agreement, markers,
                 on_outline_marker_samples, visible_marker_samples, marker_boundary_mean_px, marker_boundary_p95_px, marker_boundary_max_px);

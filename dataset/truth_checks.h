@@ -19,6 +19,8 @@ struct TruthReport {
   double final_deformation_frac = 0;   // at the last frame with all fingers open after a squeeze
   double max_occlusion_frac = 0;       // max over frames of hidden/silhouette object pixels
   int max_occlusion_frame = 0;
+  // The Spearman figures are NaN (JSON null, "n/a") where not measured: fewer than 3 frames, no
+  // closing of 5, or a constant series.
   std::array<double, 3> strain_force_correlation{};  // Spearman, strain counts vs true tip force,
                                                      // over closing frames with contact
   std::array<int, 3> strain_reversals{};             // closing steps where the tip force rose by 10 %
@@ -30,7 +32,6 @@ struct TruthReport {
   std::array<double, 3> loading_correlation_min{};   // the lowest Spearman of one closing alone,
                                                      // from first contact to its peak force
   std::array<int, 3> loadings{};                     // closings with >= 5 frames up to their peak
-                                                     // (0: the min reads 0, nothing measured)
   double encoder_max_error_counts = 0;   // |counts − ratio·angle·counts_per_rad| on coupled frames
   int breakaway_frames = 0;              // frames after a TorqueSwitch breakaway
   double breakaway_proximal_drift_rad = 0;  // max proximal change while broken away, from the angle

@@ -57,6 +57,7 @@ NormalizationFit FitNormalization(const Eigen::MatrixXd& data, const std::vector
   z.names = names;
   z.lower.resize(data.rows());
   z.span.resize(data.rows());
+  std::vector<std::string> constants;  // "x3 (= 171)", one per variable mapped to 0.5
   for (Eigen::Index v = 0; v < data.rows(); ++v) {
     // Every value must be finite: a NaN would silently poison the range and every gradient.
     for (Eigen::Index s = 0; s < data.cols(); ++s) {
@@ -77,13 +78,24 @@ NormalizationFit FitNormalization(const Eigen::MatrixXd& data, const std::vector
                          "; normalising it to [0,1] would divide by zero (allow constant variables "
                          "to map it to 0.5)");
       }
-      fit.warnings.push_back(described + "; mapped to 0.5");
+      constants.push_back(names[v] + " (= " + FormatCsvNumber(lo) + ")");
+      if (constants.size() == 1) fit.warnings.push_back(described + "; mapped to 0.5");
       z.lower[v] = lo - 0.5;
       z.span[v] = 1.0;
     } else {
       z.lower[v] = lo;
       z.span[v] = hi - lo;
     }
+  }
+  // One line for many: an outline whose part never moves makes dozens of constant outputs.
+  if (constants.size() > 1) {
+    constexpr size_t kNamed = 8;
+    std::string list;
+    for (size_t i = 0; i < std::min(kNamed, constants.size()); ++i) list += (i ? ", " : "") + constants[i];
+    if (constants.size() > kNamed) list += ", and " + std::to_string(constants.size() - kNamed) + " more";
+    fit.warnings = {what + ": " + std::to_string(constants.size()) + " of " + std::to_string(data.rows()) +
+                    " variables are constant in all " + std::to_string(data.cols()) + " samples; mapped to 0.5: " +
+                    list};
   }
   return fit;
 }

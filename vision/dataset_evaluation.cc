@@ -37,8 +37,12 @@ MarkerScore ScoreOf(const MarkerErrorMeter& m, int pairs, bool displacement) {
   s.pairs = pairs;
   s.mean_px = m.Mean();
   if (displacement) s.displacement_mean_px = m.DisplacementMean();
-  s.first_100_px = m.MeanOfFirst(100);
-  s.last_100_px = m.MeanOfLast(100);
+  // Drift compares the first and last frames; on a short dataset 100-frame windows would overlap (on 30
+  // frames both were the same frames), so each window is at most half of them.
+  const int frames = static_cast<int>(m.per_frame().size());
+  s.window_frames = std::max(1, std::min(100, frames / 2));
+  s.first_window_px = m.MeanOfFirst(s.window_frames);
+  s.last_window_px = m.MeanOfLast(s.window_frames);
   return s;
 }
 

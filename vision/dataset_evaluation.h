@@ -62,8 +62,9 @@ struct MarkerScore {
   int pairs = 0;                     // nodes paired with a marker
   double mean_px = NAN;              // over every node and frame
   double displacement_mean_px = NAN; // without each pair's frame-0 offset
-  double first_100_px = NAN;         // mean of the per-frame means of the first 100 frames
-  double last_100_px = NAN;          // ... of the last 100 frames
+  int window_frames = 0;             // frames in each drift window: 100, or half the frames when fewer
+  double first_window_px = NAN;      // mean of the per-frame means of the first window_frames frames
+  double last_window_px = NAN;       // ... of the last window_frames frames
 };
 
 struct DatasetEvaluation {

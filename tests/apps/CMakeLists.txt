@@ -8,6 +8,9 @@ softbench_add_test(apps_vision_cli_test
   SOURCES vision_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_vision.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc
     ${SOFTBENCH_SOURCE_DIR}/apps/stop_signal.cc ${SOFTBENCH_SOURCE_DIR}/apps/flag_checks.cc
   LIBS softbench::vision softbench::dataset CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+# CLI11's parse errors reworded (apps/parse_errors.cc compiled in).
+softbench_add_test(apps_parse_errors_test
+  SOURCES parse_errors_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/parse_errors.cc LIBS softbench::common CLI11::CLI11)
 # softbench_add_program_test(NAME SOURCES ... LIBS ...): a test that runs the built `softbench`
 # program (so it is built first), labelled sim (the program simulates).
 function(softbench_add_program_test name)

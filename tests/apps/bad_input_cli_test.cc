@@ -238,7 +238,8 @@ const std::map<std::string, Fixture>& Fixtures() {
     std::map<std::string, Fixture> all = {
       // Flags and names only: nothing to make.
       {"unknown-scene", {}}, {"size-not-wxh", {}}, {"size-overflow", {}}, {"size-too-big", {}},
-      {"zero-frames", {}}, {"unknown-flag", {}}, {"no-subcommand", {}}, {"missing-scene-file", {}},
+      {"zero-frames", {}}, {"unknown-flag", {}}, {"no-subcommand", {}}, {"repeated-flag", {}}, {"mistyped-command", {}},
+      {"not-a-number", {}}, {"missing-positional", {}}, {"check-json-folder-missing", {}}, {"eval-json-is-folder", {}}, {"missing-scene-file", {}},
       {"missing-input", {}}, {"bad-tolerance", {}}, {"unknown-method", {}}, {"hsv-without-rect", {}},
       {"missing-track", {}}, {"hidden-zero", {}}, {"one-cycle-split", {}}, {"p-two-values", {}},
       {"p-not-a-number", {}}, {"f-missing", {}}, {"other-node-count", {}}, {"stride-zero", {}},

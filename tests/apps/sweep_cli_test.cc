@@ -105,7 +105,7 @@ TEST_F(SweepCliTest, BadSweepInputIsOneClearLine) {
       {"--sweep " + sweep.string() + " --shard half --out " + out.string(), "error: --shard half: expected I/N"},
       {"--sweep " + sweep.string(), "error: --sweep needs --out DIR"},
       {"--sweep " + (out / "none.json").string() + " --out " + out.string(), "none.json: cannot open"},
-      {"--shard 0/2 --out " + out.string(), "error: --shard requires --sweep"},
+      {"--shard 0/2 --out " + out.string(), "error: generate: --shard requires --sweep (see softbench generate --help)"},
       {"--sweep " + sweep.string() + " --scene oval_ball --out " + out.string(), "excludes"},
   };
   for (const Case& c : cases) {

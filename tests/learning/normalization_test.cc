@@ -12,6 +12,7 @@ namespace softbench::learning {
 namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::ThrowsMessage;
 
 TEST(NormalizationTest, MapsTheTrainingRangeToZeroOneAndBack) {
@@ -33,6 +34,22 @@ TEST(NormalizationTest, RejectsAConstantVariableNamingIt) {
               ThrowsMessage<InputError>(
                   AllOf(HasSubstr("training inputs: variable f2 is constant (= 171 in all 3 samples)"),
                         HasSubstr("would divide by zero"))));
+}
+
+TEST(NormalizationTest, ManyConstantVariablesGiveOneWarningNamingTheFirstEight) {
+  // 12 outputs that never move and one that does.
+  Eigen::MatrixXd data = Eigen::MatrixXd::Constant(13, 4, 7.0);
+  data.row(12) << 1, 2, 3, 4;
+  std::vector<std::string> names;
+  for (int i = 0; i < 13; ++i) names.push_back("x" + std::to_string(i));
+  const NormalizationFit fit = FitNormalization(data, names, "training outputs", ConstantVariablePolicy::kMapToHalf);
+  ASSERT_EQ(fit.warnings.size(), 1u);
+  EXPECT_THAT(fit.warnings[0],
+              HasSubstr("training outputs: 12 of 13 variables are constant in all 4 samples; mapped to 0.5: "
+                        "x0 (= 7), x1 (= 7)"));
+  EXPECT_THAT(fit.warnings[0], HasSubstr("x7 (= 7), and 4 more"));
+  EXPECT_THAT(fit.warnings[0], Not(HasSubstr("x8")));
+  for (int i = 0; i < 12; ++i) EXPECT_DOUBLE_EQ(fit.normalization.Normalize(data)(i, 0), 0.5);
 }
 
 TEST(NormalizationTest, MapsAConstantVariableToHalfWhenAllowedWithAWarning) {
