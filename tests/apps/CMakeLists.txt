@@ -30,6 +30,13 @@ if(SOFTBENCH_BUILD_SIM)
   # Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
   softbench_add_program_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
+  # The same sweep on a real one-node Slurm (daemons started by the test) and with GNU parallel, a
+  # shard killed and requeued / resumed in each: byte-identical to a serial run (~20-30 s; root only,
+  # skipped when Slurm, munge or parallel is missing). Normal tree only: scripts/test leaves label
+  # slurm out of the ASan run (docs/testing.md).
+  add_test(NAME sweep_slurm
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh $<TARGET_FILE:softbench> ${SOFTBENCH_SOURCE_DIR})
+  set_tests_properties(sweep_slurm PROPERTIES LABELS "sweep;slurm" SKIP_RETURN_CODE 77 TIMEOUT 300)
   # Real recordings: import (folder, video, damaged video), then track, train and predict on one.
   softbench_add_program_test(apps_import_cli_test SOURCES import_cli_test.cc
     LIBS softbench::common softbench::dataset nlohmann_json::nlohmann_json ${OpenCV_LIBS})
