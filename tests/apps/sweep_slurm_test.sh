@@ -232,10 +232,11 @@ for ((i = 0; i < 100; i++)); do [ -S "$tmp/munge/munge.socket" ] && break; sleep
 munge -n -S "$tmp/munge/munge.socket" | unmunge -S "$tmp/munge/munge.socket" > /dev/null ||
   fail "munged does not answer: $(cat "$tmp/log/munged.out" "$tmp/log/munged.log")"
 
-# Two free TCP ports (nothing listening) for slurmctld and slurmd, away from the usual 6817/6818.
+# Two free TCP ports (nothing listening) for slurmctld and slurmd, away from the usual 6817/6818 and
+# below Linux's ephemeral ports (32768 and up).
 port_free() { ! (exec 3<> "/dev/tcp/127.0.0.1/$1") 2> /dev/null; }
 for ((i = 0; i < 20; i++)); do
-  port=$((20000 + RANDOM % 20000))
+  port=$((20000 + RANDOM % 12000))
   port_free "$port" && port_free $((port + 1)) && break
 done
 # This machine as one node: its name, CPUs and memory as slurmd sees them.
