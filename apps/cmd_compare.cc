@@ -23,6 +23,7 @@
 #include "apps/flag_checks.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/json_number.h"
 #include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
@@ -559,7 +560,7 @@ void RunCompare(const CompareFlags& flags) {
     };
     std::printf("    %6.2f deg: %s; tracked %s\n", unseen[level], three(mean, n).c_str(),
                 three(tracked_mean, tracked_n).c_str());
-    const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    const auto num = NumberOrNull;
     levels.push_back({{"peak_deg", unseen[level]},
                       {"queries", n},
                       {"network_exact_mean_px", num(mean[0])},
@@ -593,7 +594,7 @@ void RunCompare(const CompareFlags& flags) {
   const double test_p90 = quantile(test_distance, 0.9);
   nlohmann::json coverage;
   {
-    const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    const auto num = NumberOrNull;
     // Exact mean px of each predictor over the queries nearer (0) and farther (1) than test_p90.
     double sums[2][3] = {{0, 0, 0}, {0, 0, 0}};
     int counts[2] = {0, 0};
@@ -694,7 +695,7 @@ void RunCompare(const CompareFlags& flags) {
     // Per query, for analyses beyond the summary: frame, nearest training frame and input distance, and
     // each predictor's exact and tracked mean px (null without that reference).
     {
-      const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      const auto num = NumberOrNull;
       nlohmann::json per_query = {{"frame", query_frames}};
       std::vector<int> nearest_frame;
       for (int n : result.predictions.nearest) nearest_frame.push_back(sets.train.frames[n]);

@@ -22,7 +22,9 @@
 #include "apps/regress_suite.h"
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
+#include "common/content_hash.h"
 #include "common/error.h"
+#include "common/json_number.h"
 #include "common/output_guard.h"
 #include "common/json_input.h"
 #include "common/version.h"
@@ -64,15 +66,6 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// FNV-1a, 64 bit: a stable hash of the cache key text (same text, same hash, on every machine).
-std::string Fnv1a64(const std::string& text) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char b[17];
-  std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
 // Everything that determines a generated dataset: the scene file's text, the hand model's files, the
 // case's seed, length and size, and the software version.
 nlohmann::json CacheKey(const fs::path& scene_path, const Case& c) {
@@ -81,11 +74,11 @@ nlohmann::json CacheKey(const fs::path& scene_path, const Case& c) {
   if (fs::is_directory(models_dir)) {
     for (const auto& entry : fs::directory_iterator(models_dir)) {
       if (entry.is_regular_file() && entry.path().extension() == ".xml") {
-        models[entry.path().filename().string()] = Fnv1a64(ReadFile(entry.path()));
+        models[entry.path().filename().string()] = Sha256Hex(ReadFile(entry.path()));
       }
     }
   }
-  return {{"scene_file", Fnv1a64(ReadFile(scene_path))},
+  return {{"scene_file", Sha256Hex(ReadFile(scene_path))},
           {"models", models},
           {"seed", c.seed},
           {"frames", c.frames},
@@ -103,7 +96,7 @@ fs::path EnsureDataset(const Case& c, const RegressFlags& flags, const std::stri
   scene.render.height = c.height;
   scene.Validate("scene " + scene.name + " in suite " + flags.suite);
   const nlohmann::json key = CacheKey(scene_path, c);
-  const std::string hash = Fnv1a64(key.dump());
+  const std::string hash = Sha256Hex(key.dump()).substr(0, 16);  // 64 bits name the folder
   const fs::path dir = fs::path(flags.cache) / (scene.name + "_" + std::to_string(c.width) + "x" +
                                                 std::to_string(c.height) + "_" + std::to_string(c.frames) + "f_seed" +
                                                 std::to_string(c.seed) + "_" + hash);
@@ -218,7 +211,7 @@ nlohmann::json ResultsJson(const Suite& suite, const Results& results, const std
   j["software_version"] = kSoftwareVersion;
   for (const auto& [id, metrics] : results) {
     for (const auto& [key, v] : metrics) {
-      j["results"][id][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+      j["results"][id][key] = NumberOrNull(v);
     }
     j["seconds"][id] = seconds.at(id);
   }

@@ -19,6 +19,7 @@
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/json_number.h"
 #include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
@@ -60,7 +61,6 @@ struct EvalFlags {
 
 double Ms(double seconds, long frames) { return frames > 0 ? 1e3 * seconds / frames : 0.0; }
 
-nlohmann::json NumberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // ---------------------------------------------------------------------------------------------
 // track

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
+#include "common/json_number.h"
 
 namespace softbench::learning {
 
@@ -46,7 +47,7 @@ PredictorScore Score(const Eigen::MatrixXd& contours, const std::vector<std::vec
 }
 
 json ErrorJson(const ContourError& e) {
-  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  const auto number = NumberOrNull;
   return {{"mean_px", number(e.mean_px)}, {"hausdorff_px", number(e.hausdorff_px)}};
 }
 
@@ -187,7 +188,7 @@ BetweenForcesCheck CheckBetweenTwoForces(const ContourModel& model, const Sample
 }
 
 std::string BetweenForcesToJson(const BetweenForcesCheck& c) {
-  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  const auto number = NumberOrNull;
   const json j = {{"sample_a", c.sample_a},
                   {"sample_b", c.sample_b},
                   {"frame_a", c.frame_a},

@@ -13,6 +13,7 @@
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/json_input.h"
+#include "common/json_number.h"
 
 namespace softbench::learning {
 
@@ -123,7 +124,6 @@ double NumberOrNaN(const json& j, const std::string& key) {
   return it->get<double>();
 }
 
-json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 }  // namespace
 
