@@ -4,3 +4,4 @@ softbench_add_test(common_content_hash_test SOURCES content_hash_test.cc LIBS so
 softbench_add_test(common_seeded_random_test SOURCES seeded_random_test.cc LIBS softbench::common)
 softbench_add_test(common_input_test SOURCES input_test.cc LIBS softbench::common)
 softbench_add_test(common_background_consumer_test SOURCES background_consumer_test.cc LIBS softbench::common)
+softbench_add_test(common_gnuplot_plot_test SOURCES gnuplot_plot_test.cc LIBS softbench::common)
