@@ -53,6 +53,7 @@ if(SOFTBENCH_BUILD_SIM)
 endif()
 add_subdirectory(vision)
 add_subdirectory(learning)
+add_subdirectory(report)
 add_subdirectory(apps)
 
 if(SOFTBENCH_BUILD_TESTS)

@@ -13,6 +13,7 @@ void AddDatasetCommands(CLI::App& app);  // apps/cmd_dataset.cc: import, verify 
 void AddSheetCommand(CLI::App& app);    // apps/cmd_sheet.cc
 void AddVisionCommands(CLI::App& app);   // apps/cmd_vision.cc: track, eval
 void AddLearningCommands(CLI::App& app); // apps/cmd_learning.cc: train, predict, models
+void AddReportCommand(CLI::App& app);    // apps/cmd_report.cc: report (an HTML page of a dataset)
 void AddCompareCommand(CLI::App& app);   // apps/cmd_compare.cc: compare (needs sim)
 void AddRegressCommand(CLI::App& app);   // apps/cmd_regress.cc: regress (needs sim)
 void AddMaterialCommand(CLI::App& app);  // apps/cmd_material.cc: material (needs sim)

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   softbench::apps::AddDatasetCommands(app);
   softbench::apps::AddVisionCommands(app);
   softbench::apps::AddLearningCommands(app);
+  softbench::apps::AddReportCommand(app);
 #ifdef SOFTBENCH_WITH_SIM
   softbench::apps::AddCompareCommand(app);
   softbench::apps::AddRegressCommand(app);

@@ -149,8 +149,10 @@ std::string GnuplotScript(const std::vector<PlotJob>& jobs) {
     for (const auto& series : p.series) uses_y2 = uses_y2 || series.second_axis;
     if (uses_y2) s << "set y2label " << GnuplotQuote(p.y2_label) << "\nset y2tics\nset ytics nomirror\n";
     if (p.x_min < p.x_max) s << "set xrange [" << Number(p.x_min) << ":" << Number(p.x_max) << "]\n";
+    // Image coordinates: y grows downwards (gnuplot ignores "reverse" on a fixed range: swap the limits).
     if (p.y_min < p.y_max) {
-      s << "set yrange [" << Number(p.y_min) << ":" << Number(p.y_max) << "]" << (p.image_coordinates ? " reverse" : "") << "\n";
+      s << "set yrange [" << Number(p.image_coordinates ? p.y_max : p.y_min) << ":"
+        << Number(p.image_coordinates ? p.y_min : p.y_max) << "]\n";
     } else if (p.image_coordinates) {
       s << "set yrange [*:*] reverse\n";
     }

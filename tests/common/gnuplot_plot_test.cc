@@ -81,7 +81,7 @@ TEST(GnuplotPlotTest, ImageCoordinatesAndSecondAxisAndBreaksDraw) {
   RenderPlots({{plot, dir / "p.png"}});
   EXPECT_EQ(PngSize(dir / "p.png"), std::make_pair(400u, 200u));
   const std::string script = GnuplotScript({{plot, dir / "p.png"}});
-  EXPECT_THAT(script, HasSubstr("reverse"));
+  EXPECT_THAT(script, HasSubstr("set yrange [240:0]"));  // y down
   EXPECT_THAT(script, HasSubstr("axes x1y2"));
   EXPECT_THAT(script, HasSubstr("2 4\n\n3 9\n"));  // lifted before index 3
   EXPECT_THAT(script, HasSubstr("6 36\n\n7 49\n"));  // and before 7
