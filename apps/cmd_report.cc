@@ -206,7 +206,8 @@ void Run(const ReportArgs& a) {
     raw << s.finger_counts[0], s.finger_counts[1], s.finger_counts[2], s.strain_counts[0], s.strain_counts[1], s.strain_counts[2];
     layers.predicted_contour = model->PredictContour(raw);
   }
-  const int scale = info.width <= 400 ? 2 : 1;
+  // Small frames scaled up to about 640 px wide, so the contour, markers and legend can be told apart.
+  const int scale = std::max(1, std::min(4, 640 / std::max(1, info.width)));
   const fs::path overlay_png = scratch.path() / "overlay.png";
   dataset::WriteImageFile(overlay_png, report::DrawOverlay(frame, layers, scale));
 

@@ -63,8 +63,15 @@ void HtmlPage::AddImage(const std::filesystem::path& png, const std::string& cap
 
 std::string HtmlPage::Render() const {
   // The check runs on load: an image that failed to decode has naturalWidth 0.
+  // A script error anywhere on the page lands in the DOM too (the first script of the page, so it
+  // sees every later one).
   static const char* const kImageCheck = R"(<script>
+window.addEventListener('error', function (e) {
+  document.documentElement.setAttribute('data-script-error', String(e.message));
+  document.title = 'report: script error: ' + e.message;
+});
 window.addEventListener('load', function () {
+  if (document.documentElement.hasAttribute('data-script-error')) return;
   var images = document.images, broken = 0;
   for (var i = 0; i < images.length; ++i) {
     if (!(images[i].complete && images[i].naturalWidth > 0)) ++broken;

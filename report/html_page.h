@@ -2,7 +2,8 @@
 // One self-contained HTML page: headings, paragraphs, tables and PNG images inlined as base64 data
 // URIs, so the page is a single file that can be mailed, attached to a CI run or opened offline.
 // The page carries a small script that checks every image decoded and writes the verdict into its
-// title ("report ok" or "report: N broken images"), which the browser test reads.
+// title and the body's data-image-check attribute ("report ok (N images)", "report: N broken images";
+// a script error: "report: script error: ..."), which the browser test reads.
 #include <filesystem>
 #include <string>
 #include <utility>

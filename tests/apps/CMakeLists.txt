@@ -56,4 +56,10 @@ if(SOFTBENCH_BUILD_SIM)
     COMMAND softbench regress ${SOFTBENCH_SOURCE_DIR}/suites/ci.json --quiet
       --cache ${CMAKE_BINARY_DIR}/regress_cache --junit ${CMAKE_BINARY_DIR}/regress_ci.junit.xml)
   set_tests_properties(regress_ci PROPERTIES LABELS regress TIMEOUT 1200)
+  # softbench report in headless Chromium: every image decoded, no script error, a screenshot
+  # (build/report_browser_screenshot.png); skipped when no Chromium is installed. Normal tree only:
+  # scripts/test leaves label browser out of the ASan run (docs/testing.md).
+  add_test(NAME report_browser
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:softbench> ${CMAKE_BINARY_DIR}/report_browser_screenshot.png)
+  set_tests_properties(report_browser PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
