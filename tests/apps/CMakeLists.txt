@@ -51,6 +51,8 @@ if(SOFTBENCH_BUILD_SIM)
   # regress through the real program: bad suite/baseline files, determinism, a worsened tracker (~1 min).
   softbench_add_program_test(apps_regress_cli_test SOURCES regress_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
+  # softbench report through the real program: a simulated dataset with results, a recording, bad input.
+  softbench_add_program_test(apps_report_cli_test SOURCES report_cli_test.cc LIBS softbench::common softbench::dataset)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
   add_test(NAME regress_ci
     COMMAND softbench regress ${SOFTBENCH_SOURCE_DIR}/suites/ci.json --quiet
