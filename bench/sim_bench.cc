@@ -11,10 +11,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
-#include <filesystem>
 
-#include <unistd.h>
-
+#include "common/temporary_folder.h"
 #include "sim/dataset_writer.h"
 #include "sim/scene.h"
 #include "sim/simulator.h"
@@ -95,19 +93,14 @@ void RunScene(benchmark::State& state, const std::string& name, bool render, boo
 
 void RunGenerate(benchmark::State& state, const std::string& name) {
   const Scene scene = BenchScene(name);
-  std::string scratch = (std::filesystem::temp_directory_path() / "softbench-bench-XXXXXX").string();
-  if (mkdtemp(scratch.data()) == nullptr) {
-    state.SkipWithError("cannot make a temporary folder");
-    return;
-  }
+  const TemporaryFolder scratch("softbench-bench");
   GenerateOptions options;
-  options.out_dir = std::filesystem::path(scratch) / name;
+  options.out_dir = scratch.path() / name;
   options.force = true;
   options.progress = false;
   options.seed = 1;
   int frames = 0;
   for (auto _ : state) frames += GenerateDataset(scene, options).frames;
-  std::filesystem::remove_all(scratch);
   state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 
