@@ -11,11 +11,11 @@ softbench_add_test(apps_vision_cli_test
 # CLI11's parse errors reworded (apps/parse_errors.cc compiled in).
 softbench_add_test(apps_parse_errors_test
   SOURCES parse_errors_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/parse_errors.cc LIBS softbench::common CLI11::CLI11)
-# softbench_add_program_test(NAME SOURCES ... LIBS ... [LABELS ...]): a test that runs the built
-# `softbench` program (so it is built first), labelled sim (the program simulates) and LABELS.
+# softbench_add_program_test(NAME SOURCES ... LIBS ...): a test that runs the built `softbench`
+# program (so it is built first), labelled sim (the program simulates).
 function(softbench_add_program_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  softbench_add_test(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS sim ${ARG_LABELS})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  softbench_add_test(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS sim)
   add_dependencies(${name} softbench)
 endfunction()
 if(SOFTBENCH_BUILD_SIM)
@@ -31,10 +31,8 @@ if(SOFTBENCH_BUILD_SIM)
   softbench_add_program_test(apps_output_safety_cli_test SOURCES output_safety_cli_test.cc
     LIBS softbench::common softbench::dataset)
   # Sweeps, determinism and faults through the real program (kills it mid-run; uses GNU parallel).
-  # Label orchestration: whole pipelines run several times over (regress twice, a sweep three ways),
-  # whose code paths the other tests cover; the normal tree only (scripts/test, docs/testing.md).
   softbench_add_program_test(apps_sweep_cli_test SOURCES sweep_cli_test.cc
-    LIBS softbench::common nlohmann_json::nlohmann_json LABELS orchestration)
+    LIBS softbench::common nlohmann_json::nlohmann_json)
   # The same sweep on a real one-node Slurm (daemons started by the test) and with GNU parallel, a
   # shard killed and requeued / resumed in each: byte-identical to a serial run (~20-30 s; root only,
   # skipped when Slurm, munge or parallel is missing). Normal tree only: scripts/test leaves label
@@ -52,7 +50,7 @@ if(SOFTBENCH_BUILD_SIM)
     LIBS softbench::common nlohmann_json::nlohmann_json)
   # regress through the real program: bad suite/baseline files, determinism, a worsened tracker (~1 min).
   softbench_add_program_test(apps_regress_cli_test SOURCES regress_cli_test.cc
-    LIBS softbench::common nlohmann_json::nlohmann_json LABELS orchestration)
+    LIBS softbench::common nlohmann_json::nlohmann_json)
   # softbench report through the real program: a simulated dataset with results, a recording, bad input.
   softbench_add_program_test(apps_report_cli_test SOURCES report_cli_test.cc LIBS softbench::common softbench::dataset)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
