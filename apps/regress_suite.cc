@@ -38,10 +38,14 @@ constexpr MetricSpec kMetrics[] = {
 
 std::string Dump(const json& v) { return JsonForMessage(v); }
 
-// Reads one JSON file, or InputError naming it.
-json ParseFile(const fs::path& path, const char* what) {
+// The text of one JSON file, or InputError naming it.
+std::string ReadJsonFile(const fs::path& path, const char* what) {
   if (!fs::is_regular_file(path)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
-  const std::string text = ReadFile(path, kMaxJsonFileBytes);
+  return ReadFile(path, kMaxJsonFileBytes);
+}
+
+// Parses one JSON file's text, or InputError naming the file.
+json ParseText(const std::string& text, const fs::path& path) {
   try {
     return ParseJson(text, path.string());
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
@@ -231,8 +235,10 @@ const Tolerance& Suite::ToleranceOf(const std::string& key) const {
                    " is measured; give {\"abs\": …, \"rel\": …, \"why\": \"…\"})");
 }
 
-Suite LoadSuite(const fs::path& path) {
-  const json doc = ParseFile(path, "suite");
+Suite LoadSuite(const fs::path& path) { return ParseSuite(ReadJsonFile(path, "suite"), path); }
+
+Suite ParseSuite(const std::string& text, const fs::path& path) {
+  const json doc = ParseText(text, path);
   const std::string file = path.string();
   const Fields f(doc, file, "");
   f.OnlyKnown({"format", "version", "name", "description", "scenes", "seeds", "frames", "sizes", "methods",
@@ -349,8 +355,10 @@ Suite LoadSuite(const fs::path& path) {
   return s;
 }
 
-Baseline LoadBaseline(const fs::path& path) {
-  const json doc = ParseFile(path, "baseline");
+Baseline LoadBaseline(const fs::path& path) { return ParseBaseline(ReadJsonFile(path, "baseline"), path); }
+
+Baseline ParseBaseline(const std::string& text, const fs::path& path) {
+  const json doc = ParseText(text, path);
   const std::string file = path.string();
   const Fields f(doc, file, "");
   f.OnlyKnown({"format", "version", "suite", "software_version", "note", "tolerances", "results"});

@@ -72,6 +72,8 @@ struct Suite {
 // Reads and checks a suite file. Throws InputError naming the file and the field ("suites/ci.json:
 // methods[1] = 'ng2', expected one of ng, chan-vese, hsv").
 Suite LoadSuite(const std::filesystem::path& path);
+// The same on the file's text (what LoadSuite runs after reading `path`; `path` names it in errors).
+Suite ParseSuite(const std::string& text, const std::filesystem::path& path);
 
 // Metric values of a run: case id -> metric key -> value (NaN: not measurable, stored as null).
 using Results = std::map<std::string, std::map<std::string, double>>;
@@ -86,6 +88,8 @@ struct Baseline {
 
 // Reads and checks a baseline file. Throws InputError naming the file and the field.
 Baseline LoadBaseline(const std::filesystem::path& path);
+// The same on the file's text.
+Baseline ParseBaseline(const std::string& text, const std::filesystem::path& path);
 // The baseline file text for `results` of `suite` (sorted keys, fixed precision: the same numbers give
 // the same bytes). `keep`: results of cases not run this time (a --scene subset) are carried over.
 std::string BaselineToJson(const Suite& suite, const Results& results, const Results& keep = {});

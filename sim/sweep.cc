@@ -190,10 +190,14 @@ std::string IncompleteReason(const SweepJob& job, const fs::path& folder) {
 }  // namespace
 
 Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
+  return ParseSweep(ReadFile(file, kMaxJsonFileBytes), file, scenes_dir);
+}
+
+Sweep ParseSweep(const std::string& text, const fs::path& file, const fs::path& scenes_dir) {
   const std::string source = "sweep " + file.string();
   json j;
   try {
-    j = ParseJson(ReadFile(file, kMaxJsonFileBytes), source);
+    j = ParseJson(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
     throw InputError(source + ": not valid JSON (" + e.what() + ")");
   }
@@ -240,8 +244,8 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   for (size_t s = 0; s < scenes.size(); ++s) {
     if (!scenes[s].is_string()) throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) + ", expected a scene name");
     const fs::path scene_file = ResolveScene(scenes[s].get<std::string>(), scenes_dir);
-    const std::string text = ReadFile(scene_file, kMaxJsonFileBytes);
-    const Scene base = ParseScene(text, scene_file.string());
+    const std::string scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
+    const Scene base = ParseScene(scene_text, scene_file.string());
     const std::vector<double> scene_drifts = drifts.empty() ? std::vector<double>{base.lighting.drift_amplitude} : drifts;
     for (double force : forces) {
       for (double drift : scene_drifts) {
@@ -250,7 +254,7 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
           job.index = static_cast<int>(sweep.jobs.size());
           job.scene = base.name;
           job.scene_file = scene_file;
-          job.scene_sha256 = Sha256Hex(text);
+          job.scene_sha256 = Sha256Hex(scene_text);
           job.seed = seed;
           job.force_level = force;
           job.lighting_drift = drift;

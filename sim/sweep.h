@@ -38,6 +38,8 @@ struct Sweep {
 // are relative to the working folder). Every job's scene is validated with the sweep's values. Throws
 // InputError "FILE: field = value, expected ..." for a malformed file or an impossible job.
 Sweep LoadSweep(const std::filesystem::path& file, const std::filesystem::path& scenes_dir);
+// The same on the file's text (what LoadSweep runs after reading `file`; `file` names it in errors).
+Sweep ParseSweep(const std::string& text, const std::filesystem::path& file, const std::filesystem::path& scenes_dir);
 
 // The scene of one job: its scene file with the sweep's values (validated).
 Scene JobScene(const SweepJob& job);
