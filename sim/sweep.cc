@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -220,8 +221,14 @@ Sweep ParseSweep(const std::string& text, const fs::path& file, const fs::path& 
   int frames = -1, width = -1, height = -1;
   double fps = -1;
   if (j.contains("frames")) {
-    if (!j["frames"].is_number_integer()) throw InputError(source + ": frames = " + JsonForMessage(j["frames"]) + ", expected an integer");
-    frames = j["frames"].get<int>();
+    // An integer that fits an int: get<int>() of 4294967298 gave 2 frames.
+    const json& f = j["frames"];
+    if (!f.is_number_integer() || (f.is_number_unsigned() ? f.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max())
+                                                          : (f.get<int64_t>() < std::numeric_limits<int>::min() ||
+                                                             f.get<int64_t>() > std::numeric_limits<int>::max()))) {
+      throw InputError(source + ": frames = " + JsonForMessage(f) + ", expected an integer");
+    }
+    frames = f.get<int>();
   }
   if (j.contains("size")) {
     std::smatch m;
@@ -243,9 +250,17 @@ Sweep ParseSweep(const std::string& text, const fs::path& file, const fs::path& 
   std::set<std::string> names;
   for (size_t s = 0; s < scenes.size(); ++s) {
     if (!scenes[s].is_string()) throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) + ", expected a scene name");
-    const fs::path scene_file = ResolveScene(scenes[s].get<std::string>(), scenes_dir);
-    const std::string scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
-    const Scene base = ParseScene(scene_text, scene_file.string());
+    fs::path scene_file;
+    std::string scene_text;
+    Scene base;
+    try {
+      scene_file = ResolveScene(scenes[s].get<std::string>(), scenes_dir);
+      scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
+      base = ParseScene(scene_text, scene_file.string());
+    } catch (const InputError& e) {
+      // The scene is one of the sweep's values: name the sweep file too.
+      throw InputError(source + ": scenes[" + std::to_string(s) + "]: " + e.what());
+    }
     const std::vector<double> scene_drifts = drifts.empty() ? std::vector<double>{base.lighting.drift_amplitude} : drifts;
     for (double force : forces) {
       for (double drift : scene_drifts) {
