@@ -273,7 +273,8 @@ double Gain(double network, double nn) { return nn > 0 ? 1 - network / nn : NAN;
 
 void RunCompare(const CompareFlags& flags) {
   // 1. The model and the very samples it was trained on (the baselines need them).
-  if (!fs::is_regular_file(flags.model)) throw InputError(flags.model + ": no such model file");
+  std::error_code ec;  // a name too long for the system is no model file either
+  if (!fs::is_regular_file(flags.model, ec)) throw InputError(flags.model + ": no such model file");
   const learning::ContourModel model = learning::LoadModel(flags.model);
   for (int i = 0; i < learning::kInputCount; ++i) {
     if (model.input_normalization.names[i] != learning::kInputNames[i]) {
@@ -284,7 +285,7 @@ void RunCompare(const CompareFlags& flags) {
   // An explicit scene is checked before the slow work.
   std::optional<fs::path> scene_path;
   if (!flags.scene.empty()) scene_path = sim::ResolveScene(flags.scene, flags.scenes_dir);
-  if (!fs::is_directory(model.training.dataset)) {
+  if (!fs::is_directory(model.training.dataset, ec)) {
     throw InputError("model " + flags.model + ": its training dataset " + model.training.dataset +
                      " no longer exists (compare needs the training samples; regenerate it or retrain)");
   }

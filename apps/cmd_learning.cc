@@ -54,7 +54,8 @@ struct TrainFlags {
 // A relative --track or --grid is looked up in the current folder first, then in the dataset folder.
 fs::path ResolveInDataset(const TrainFlags& flags, const std::string& name) {
   const fs::path dataset(flags.dataset), path(name);
-  if (path.is_relative() && !fs::exists(path) && fs::exists(dataset / path)) return dataset / path;
+  std::error_code ec;  // a name too long for the system is looked up as missing (the reader then says so)
+  if (path.is_relative() && !fs::exists(path, ec) && fs::exists(dataset / path, ec)) return dataset / path;
   return path;
 }
 

@@ -232,7 +232,8 @@ void RunRegress(const RegressFlags& flags) {
   const fs::path baseline_path = flags.baseline.empty() ? DefaultBaseline(flags.suite) : fs::path(flags.baseline);
   std::optional<regress::Baseline> baseline;
   if (!flags.update_baseline) {
-    if (!fs::exists(baseline_path)) {
+    std::error_code ec;  // a name too long for the system is no baseline file either
+    if (!fs::exists(baseline_path, ec)) {
       throw InputError(baseline_path.string() + ": no such baseline file (write one with --update-baseline)");
     }
     baseline = regress::LoadBaseline(baseline_path);
@@ -240,7 +241,7 @@ void RunRegress(const RegressFlags& flags) {
       throw InputError(baseline_path.string() + ": suite = \"" + baseline->suite + "\", expected \"" + suite.name +
                        "\" (the baseline of another suite)");
     }
-  } else if (!flags.scenes.empty() && fs::exists(baseline_path)) {
+  } else if (std::error_code ec; !flags.scenes.empty() && fs::exists(baseline_path, ec)) {
     baseline = regress::LoadBaseline(baseline_path);  // a partial update keeps the other cases
   }
   for (const std::string& s : flags.scenes) {

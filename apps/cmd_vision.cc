@@ -161,7 +161,8 @@ void RunEval(const EvalFlags& flags) {
   if (!flags.vision.hsv_rect.empty()) options.hsv_rect = ParseRect("--hsv-rect", flags.vision.hsv_rect);
   if (!flags.track.empty()) {
     fs::path t = flags.track;
-    if (!fs::exists(t) && fs::exists(root / t)) t = root / t;
+    std::error_code ec;  // a name too long for the system is looked up as missing (the reader then says so)
+    if (!fs::exists(t, ec) && fs::exists(root / t, ec)) t = root / t;
     options.track = t;
   }
   // Nothing eval writes may replace the dataset, its frames or the track it scores.

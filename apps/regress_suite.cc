@@ -40,7 +40,8 @@ std::string Dump(const json& v) { return JsonForMessage(v); }
 
 // The text of one JSON file, or InputError naming it.
 std::string ReadJsonFile(const fs::path& path, const char* what) {
-  if (!fs::is_regular_file(path)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
+  std::error_code ec;  // a name too long for the system is no such file either (not a filesystem_error)
+  if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
   return ReadFile(path, kMaxJsonFileBytes);
 }
 

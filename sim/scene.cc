@@ -386,12 +386,17 @@ std::vector<std::string> ListScenes(const fs::path& dir) {
 
 fs::path ResolveScene(const std::string& name_or_path, const fs::path& dir) {
   const fs::path as_path(name_or_path);
+  // error_code: a name the system refuses (longer than a file name may be) is bad input, not a
+  // filesystem_error.
+  std::error_code ec;
   if (as_path.extension() == ".json" || name_or_path.find('/') != std::string::npos) {
-    if (!fs::exists(as_path)) throw InputError("scene " + name_or_path + ": no such file");
+    if (!fs::exists(as_path, ec)) {
+      throw InputError("scene " + name_or_path + ": " + (ec ? "cannot open (" + ec.message() + ")" : "no such file"));
+    }
     return as_path;
   }
   const fs::path in_dir = dir / (name_or_path + ".json");
-  if (fs::exists(in_dir)) return in_dir;
+  if (fs::exists(in_dir, ec)) return in_dir;
   std::string known;
   for (const std::string& n : ListScenes(dir)) known += (known.empty() ? "" : ", ") + n;
   throw InputError("scene '" + name_or_path + "': unknown scene (known: " + known + ")");
