@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
+#include "common/csv.h"
 #include "common/error.h"
 #include "common/json_input.h"
 #include "common/version.h"
@@ -283,6 +284,12 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     if (w < 16 || h < 16 || w > 640 || h > 480) f.Fail(name, sizes[i], "a size from 16x16 up to 640x480");
     s.sizes.emplace_back(w, h);
+  }
+  // Cases() lists them all before anything runs: a list pasted too long must not exhaust memory.
+  const double cases = double(s.scenes.size()) * double(s.seeds.size()) * double(s.frames.size()) * double(s.sizes.size());
+  if (cases > kMaxCases) {
+    throw InputError(file + ": " + FormatCsvNumber(cases) + " cases (scenes x seeds x frames x sizes), expected at most " +
+                     std::to_string(kMaxCases));
   }
   const auto methods = f.List("methods");
   for (size_t i = 0; i < methods.size(); ++i) {

@@ -16,6 +16,8 @@ namespace softbench::apps::regress {
 inline constexpr const char* kSuiteFormat = "softbench-suite";
 inline constexpr const char* kBaselineFormat = "softbench-regress-baseline";
 inline constexpr int kFormatVersion = 1;
+// Most cases a suite may hold (scenes x seeds x frames x sizes), as a sweep's jobs.
+inline constexpr size_t kMaxCases = 100000;
 
 // The methods a suite may run, as named in the suite file.
 inline constexpr const char* kMethods[] = {"ng", "chan-vese", "hsv"};
