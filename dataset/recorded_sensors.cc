@@ -1,6 +1,7 @@
 #include "dataset/recorded_sensors.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/atomic_output.h"
 #include "common/csv.h"
@@ -33,6 +34,13 @@ std::vector<SensorSample> ParseRecordedSensors(const std::string& text, const st
     if (c_time >= 0 && r > 0 && !(s.time_s > samples.back().time_s)) {
       throw InputError(where + ": column time_s = " + FormatCsvNumber(s.time_s) + ", expected more than " +
                        FormatCsvNumber(samples.back().time_s) + " (the previous row's)");
+    }
+    // The bound the dataset's own sensors.csv reader holds them to (import writes that file from them).
+    for (int c : {c_p[0], c_p[1], c_p[2], c_spread, c_f[0], c_f[1], c_f[2]}) {
+      if (c >= 0 && !(std::fabs(row[c]) <= kMaxSensorCounts)) {
+        throw InputError(where + ": column " + t.columns[c] + " = " + FormatCsvNumber(row[c]) + ", expected within +-" +
+                         FormatCsvNumber(kMaxSensorCounts) + " counts");
+      }
     }
     for (int i = 0; i < 3; ++i) {
       s.finger_counts[i] = row[c_p[i]];
