@@ -215,7 +215,8 @@ ContourModel ModelFromJson(const std::string& text, const std::string& source,
   TrainingProvenance& p = model.training;
   p.dataset = Get<std::string>(t, "dataset", "training", source);
   p.track = Get<std::string>(t, "track", "training", source);
-  p.grid = t.value("grid", std::string());  // added within version 1: optional
+  // Added within version 1: optional. (value() threw nlohmann's type_error on a grid that is not a string.)
+  p.grid = t.contains("grid") ? Get<std::string>(t, "grid", "training", source) : std::string();
   p.split = Get<std::string>(t, "split", "training", source);
   p.seed = Get<uint64_t>(t, "seed", "training", source);
   // Added within version 1: optional, 0 when absent.
