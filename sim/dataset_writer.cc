@@ -106,9 +106,16 @@ json RunDescription(const Scene& scene, const GenerateOptions& o) {
 }
 
 std::string Describe(const json& run) {
-  return "scene " + run.value("scene", std::string("?")) + ", seed " + run.value("seed", json()).dump() + ", " +
-         run.value("frames", json()).dump() + " frames, " + run.value("width", json()).dump() + "x" +
-         run.value("height", json()).dump() + " at " + run.value("fps", json()).dump() + " fps";
+  // The checkpoint's copy was read from a file: any field may be missing or of another type (value()
+  // threw nlohmann's type_error on a scene that was not a string, or a run that was not an object).
+  const auto field = [&run](const char* key) -> const json* {
+    return run.is_object() && run.contains(key) ? &run.at(key) : nullptr;
+  };
+  const auto number = [&](const char* key) { return field(key) ? JsonForMessage(*field(key)) : std::string("null"); };
+  const json* scene = field("scene");
+  const std::string scene_text = !scene ? "?" : scene->is_string() ? scene->get<std::string>() : JsonForMessage(*scene);
+  return "scene " + scene_text + ", seed " + number("seed") + ", " + number("frames") + " frames, " + number("width") +
+         "x" + number("height") + " at " + number("fps") + " fps";
 }
 
 // A staging folder's checkpoint: the run it belongs to, frames done, where each CSV ends after them.
