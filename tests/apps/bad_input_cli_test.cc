@@ -69,10 +69,15 @@ std::vector<Row> ReadTable(const fs::path& doc) {
   return rows;
 }
 
+// A file name of 300 letters: longer than the 255 bytes a name may have, so the system refuses to
+// look it up (ENAMETOOLONG) instead of saying it is not there.
+const std::string kLongName(300, 'a');
+
 // $DS: the valid dataset; $T: the row's folder; $NODES, $OUTPUTS: the valid model's node count and
-// network outputs (2 per node), which depend on the scene's markers.
+// network outputs (2 per node), which depend on the scene's markers; $LONG: kLongName.
 std::string Expand(std::string s, const fs::path& t, const fs::path& ds) {
   static const int nodes = learning::LoadModel(ds / "model.json").node_count;
+  s = std::regex_replace(s, std::regex("\\$LONG"), kLongName);
   s = std::regex_replace(s, std::regex("\\$DS"), ds.string());
   s = std::regex_replace(s, std::regex("\\$NODES"), std::to_string(nodes));
   s = std::regex_replace(s, std::regex("\\$OUTPUTS"), std::to_string(2 * nodes));
@@ -232,6 +237,59 @@ std::map<std::string, Fixture> HardeningFixtures() {
   };
 }
 
+// Issue 17 part 5: what fuzzing the readers again found, and the classes those inputs stand for
+// (names the system refuses; a run file's scene errors naming the file; integers that do not fit;
+// lists whose product is too large; sensor counts an import wrote that its readers then refused).
+std::map<std::string, Fixture> FuzzFixtures() {
+  const auto ci_suite = [](const fs::path& t, const fs::path&) {
+    fs::copy_file(fs::path(SOFTBENCH_SOURCE_DIR) / "suites" / "ci.json", t / "suite.json");
+  };
+  return {
+      {"scene-name-too-long", {}}, {"scene-path-too-long", {}}, {"eval-track-name-too-long", {}},
+      {"train-track-name-too-long", {}}, {"compare-model-name-too-long", {}}, {"suite-name-too-long", {}},
+      {"baseline-name-too-long", ci_suite},
+      {"compare-model-dataset-too-long",
+       [](const fs::path& t, const fs::path& ds) {
+         learning::ContourModel model = learning::LoadModel(ds / "model.json");
+         model.training.dataset = (t / kLongName).string();
+         Write(t / "model.json", learning::ModelToJson(model));
+       }},
+      {"sweep-unknown-scene",
+       [](const fs::path& t, const fs::path&) { Write(t / "sweep.json", R"({"scenes": ["square_ball"], "seeds": [1]})"); }},
+      {"sweep-scene-name-too-long",
+       [](const fs::path& t, const fs::path&) {
+         Write(t / "sweep.json", "{\"scenes\": [\"" + kLongName + "\"], \"seeds\": [1]}");
+       }},
+      {"sweep-frames-overflow",
+       [](const fs::path& t, const fs::path&) {
+         Write(t / "sweep.json", R"({"scenes": ["round_ball"], "seeds": [1], "frames": 4294967298})");
+       }},
+      {"model-mistyped-grid",
+       [](const fs::path& t, const fs::path& ds) {
+         fs::copy(ds / "model.json", t / "model.json");
+         Edit(t / "model.json", "\"grid\": \"\"", "\"grid\": 7");
+       }},
+      {"resume-mistyped-checkpoint",
+       [](const fs::path& t, const fs::path&) {
+         // The staging folder of an interrupted `generate --out $T/out`, its checkpoint edited.
+         Write(t / ".out.partial" / "resume.json",
+               R"({"run": {"scene": 5}, "frames_done": 1, "bytes": {"sensors.csv": 0, "truth/contours.csv": 0, )"
+               R"("truth/markers.csv": 0, "truth/grid.csv": 0, "manifest.sha256": 0}})");
+       }},
+      {"suite-too-many-cases",
+       [](const fs::path& t, const fs::path&) {
+         // 1000 seeds x 1000 lengths x 100 sizes, 13 kB of JSON.
+         std::string seeds, frames, sizes;
+         for (int i = 0; i < 1000; ++i) seeds += (i ? "," : "") + std::to_string(i);
+         for (int i = 0; i < 1000; ++i) frames += (i ? "," : "") + std::to_string(i + 2);
+         for (int i = 0; i < 100; ++i) sizes += std::string(i ? "," : "") + "\"" + std::to_string(16 + i) + "x16\"";
+         Write(t / "suite.json", "{\"name\": \"x\", \"scenes\": \"round_ball\", \"seeds\": [" + seeds + "], \"frames\": [" +
+                                     frames + "], \"sizes\": [" + sizes + "], \"methods\": \"hsv\", " +
+                                     "\"tolerances\": {\"E\": {\"abs\": 0.01, \"why\": \"w\"}}}");
+       }},
+  };
+}
+
 // Makes each row's bad input under $T (the row's own folder); $DS is the valid dataset.
 const std::map<std::string, Fixture>& Fixtures() {
   static const std::map<std::string, Fixture> fixtures = [] {
@@ -380,6 +438,7 @@ const std::map<std::string, Fixture>& Fixtures() {
        }},
     };
     all.merge(HardeningFixtures());
+    all.merge(FuzzFixtures());
     return all;
   }();
   return fixtures;
@@ -442,6 +501,11 @@ const std::map<std::string, Fixture>& RecordingFixtures() {
        [](const fs::path& t, const fs::path& ds) {
          WriteRecordingInputs(t, ds);
          EditRows(t / "s.csv", [](int r, const std::string& line) { return r == 1 ? ReplaceLastCell(line, "nan") : line; });
+       }},
+      {"import-huge-sensor",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         EditRows(t / "s.csv", [](int r, const std::string& line) { return r == 0 ? ReplaceLastCell(line, "1e30") : line; });
        }},
       {"import-frame-column-gap",
        [](const fs::path& t, const fs::path& ds) {

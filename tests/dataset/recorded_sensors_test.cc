@@ -35,6 +35,9 @@ TEST(RecordedSensorsTest, OptionalColumnsAreChecked) {
               ThrowsMessage<InputError>("s: no rows (expected one per frame)"));
   EXPECT_THAT([] { ParseRecordedSensors("p1,p2,p3,f1,f2,f3\n1,2,inf,4,5,6\n", "s", 30); },
               ThrowsMessage<InputError>("s line 2: column p3 = 'inf', expected a finite number"));
+  // The bound of a dataset's own sensors.csv, which import writes from these rows.
+  EXPECT_THAT([] { ParseRecordedSensors("p1,p2,p3,f1,f2,f3,spread\n1,2,3,4,5,6,-3e9\n", "s", 30); },
+              ThrowsMessage<InputError>("s line 2: column spread = -3000000000, expected within +-2147483648 counts"));
 }
 
 }  // namespace

@@ -99,6 +99,10 @@ TEST(SweepTest, MalformedSweepFilesNameTheFileAndField) {
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1], "force_levels": ["high"]})"),
               HasSubstr("force_levels[0] = \"high\", expected a number"));
   EXPECT_THAT(LoadError(R"({"scenes": ["square_ball"], "seeds": [1]})"), HasSubstr("scene 'square_ball': unknown scene"));
+  EXPECT_THAT(LoadError(R"({"scenes": ["round_ball", "square_ball"], "seeds": [1]})"),
+              HasSubstr("_bad.json: scenes[1]: scene 'square_ball': unknown scene"));
+  EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1], "frames": 4294967298})"),
+              HasSubstr("_bad.json: frames = 4294967298, expected an integer"));
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball", "round_ball"], "seeds": [1]})"),
               HasSubstr("gives job round_ball_f1_l0_s1 twice"));
 }
