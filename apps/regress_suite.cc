@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
+#include "common/csv.h"
 #include "common/error.h"
 #include "common/json_input.h"
 #include "common/version.h"
@@ -38,10 +39,15 @@ constexpr MetricSpec kMetrics[] = {
 
 std::string Dump(const json& v) { return JsonForMessage(v); }
 
-// Reads one JSON file, or InputError naming it.
-json ParseFile(const fs::path& path, const char* what) {
-  if (!fs::is_regular_file(path)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
-  const std::string text = ReadFile(path, kMaxJsonFileBytes);
+// The text of one JSON file, or InputError naming it.
+std::string ReadJsonFile(const fs::path& path, const char* what) {
+  std::error_code ec;  // a name too long for the system is no such file either (not a filesystem_error)
+  if (!fs::is_regular_file(path, ec)) throw InputError(path.string() + ": no such " + std::string(what) + " file");
+  return ReadFile(path, kMaxJsonFileBytes);
+}
+
+// Parses one JSON file's text, or InputError naming the file.
+json ParseText(const std::string& text, const fs::path& path) {
   try {
     return ParseJson(text, path.string());
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
@@ -231,8 +237,10 @@ const Tolerance& Suite::ToleranceOf(const std::string& key) const {
                    " is measured; give {\"abs\": …, \"rel\": …, \"why\": \"…\"})");
 }
 
-Suite LoadSuite(const fs::path& path) {
-  const json doc = ParseFile(path, "suite");
+Suite LoadSuite(const fs::path& path) { return ParseSuite(ReadJsonFile(path, "suite"), path); }
+
+Suite ParseSuite(const std::string& text, const fs::path& path) {
+  const json doc = ParseText(text, path);
   const std::string file = path.string();
   const Fields f(doc, file, "");
   f.OnlyKnown({"format", "version", "name", "description", "scenes", "seeds", "frames", "sizes", "methods",
@@ -276,6 +284,12 @@ Suite LoadSuite(const fs::path& path) {
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
     if (w < 16 || h < 16 || w > 640 || h > 480) f.Fail(name, sizes[i], "a size from 16x16 up to 640x480");
     s.sizes.emplace_back(w, h);
+  }
+  // Cases() lists them all before anything runs: a list pasted too long must not exhaust memory.
+  const double cases = double(s.scenes.size()) * double(s.seeds.size()) * double(s.frames.size()) * double(s.sizes.size());
+  if (cases > kMaxCases) {
+    throw InputError(file + ": " + FormatCsvNumber(cases) + " cases (scenes x seeds x frames x sizes), expected at most " +
+                     std::to_string(kMaxCases));
   }
   const auto methods = f.List("methods");
   for (size_t i = 0; i < methods.size(); ++i) {
@@ -349,8 +363,10 @@ Suite LoadSuite(const fs::path& path) {
   return s;
 }
 
-Baseline LoadBaseline(const fs::path& path) {
-  const json doc = ParseFile(path, "baseline");
+Baseline LoadBaseline(const fs::path& path) { return ParseBaseline(ReadJsonFile(path, "baseline"), path); }
+
+Baseline ParseBaseline(const std::string& text, const fs::path& path) {
+  const json doc = ParseText(text, path);
   const std::string file = path.string();
   const Fields f(doc, file, "");
   f.OnlyKnown({"format", "version", "suite", "software_version", "note", "tolerances", "results"});
