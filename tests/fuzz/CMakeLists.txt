@@ -1,10 +1,14 @@
 # libFuzzer targets, one per reader (SOFTBENCH_BUILD_FUZZ, clang only; tests/fuzz/README.md).
-# Each is also a ctest test labelled `fuzz`: every seed of its corpus once, then ~20 s of fuzzing.
+# Each is also a ctest test labelled `fuzz`: every seed of its corpus once, then ~10 s of fuzzing
+# (five fuzzing targets x 10 s, with fuzz_config: less smoke time in scripts/test than the four x 20 s
+# before it).
 # New inputs go to a scratch folder in the build tree, never into the committed corpus.
-set(SOFTBENCH_FUZZ_SECONDS 20 CACHE STRING "Seconds of fuzzing per target in the ctest smoke run")
+set(SOFTBENCH_FUZZ_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the ctest smoke run")
 
-# REPLAY_ONLY: the smoke run replays the corpus without fuzzing (fuzz_video: one 60-s run crashed once
-# on an input that did not crash again when replayed, under investigation; README.md).
+# REPLAY_ONLY: the smoke run replays the corpus without fuzzing (fuzz_video: FFmpeg 5.1's MPEG-4
+# decoder corrupts the heap on inputs the fuzzer reaches in seconds, a 20-s smoke run hit one after
+# ~600 executions; under ASan that shows as a bad-free only after other inputs, so the smoke would fail
+# at random; README.md and third_party/).
 function(softbench_add_fuzzer name)
   cmake_parse_arguments(ARG "REPLAY_ONLY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
