@@ -11,6 +11,7 @@
 #include "common/atomic_output.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/markup_escape.h"
 #include "common/json_input.h"
 #include "common/version.h"
 
@@ -169,21 +170,6 @@ std::string Num(double v, const char* fmt = "%.5g") {
   char b[32];
   std::snprintf(b, sizeof(b), fmt, v);
   return b;
-}
-
-std::string XmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 json ResultsToJson(const Results& results) {
@@ -523,7 +509,7 @@ std::string ToJUnitXml(const Suite& suite, const std::vector<Row>& rows, const s
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   char b[256];
   std::snprintf(b, sizeof(b), "<testsuites name=\"softbench regress %s\" tests=\"%zu\" failures=\"%d\" time=\"%.3f\">\n",
-                XmlEscape(suite.name).c_str(), rows.size(), failures, total_s);
+                EscapeMarkup(suite.name).c_str(), rows.size(), failures, total_s);
   out += b;
   for (const std::string& id : ids) {
     int n = 0, f = 0;
@@ -532,20 +518,20 @@ std::string ToJUnitXml(const Suite& suite, const std::vector<Row>& rows, const s
     }
     const auto t = seconds.find(id);
     std::snprintf(b, sizeof(b), "  <testsuite name=\"%s.%s\" tests=\"%d\" failures=\"%d\" errors=\"0\" time=\"%.3f\">\n",
-                  XmlEscape(suite.name).c_str(), XmlEscape(id).c_str(), n, f, t != seconds.end() ? t->second : 0.0);
+                  EscapeMarkup(suite.name).c_str(), EscapeMarkup(id).c_str(), n, f, t != seconds.end() ? t->second : 0.0);
     out += b;
     for (const Row& r : rows) {
       if (r.case_id != id) continue;
-      const std::string classname = XmlEscape(suite.name + "." + id);
+      const std::string classname = EscapeMarkup(suite.name + "." + id);
       const std::string summary =
           "baseline " + Num(r.baseline) + ", now " + Num(r.now) + ", tolerance " + Num(r.tolerance, "%.3g");
       const std::string verdict = ToString(r.verdict);
-      out += "    <testcase classname=\"" + classname + "\" name=\"" + XmlEscape(r.metric) + "\" time=\"0\">\n";
+      out += "    <testcase classname=\"" + classname + "\" name=\"" + EscapeMarkup(r.metric) + "\" time=\"0\">\n";
       if (r.verdict == Verdict::kWorse) {
-        out += "      <failure message=\"" + XmlEscape(verdict + ": " + summary) + "\" type=\"regression\">" +
-               XmlEscape(r.case_id + " " + r.metric + " got worse: " + summary + " (" + r.why + ")") + "</failure>\n";
+        out += "      <failure message=\"" + EscapeMarkup(verdict + ": " + summary) + "\" type=\"regression\">" +
+               EscapeMarkup(r.case_id + " " + r.metric + " got worse: " + summary + " (" + r.why + ")") + "</failure>\n";
       } else {
-        out += "      <system-out>" + XmlEscape(verdict + ": " + summary) + "</system-out>\n";
+        out += "      <system-out>" + EscapeMarkup(verdict + ": " + summary) + "</system-out>\n";
       }
       out += "    </testcase>\n";
     }

@@ -1,6 +1,7 @@
 #include "report/html_page.h"
 
 #include "common/input_file.h"
+#include "common/markup_escape.h"
 
 namespace softbench::report {
 
@@ -28,37 +29,23 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-std::string EscapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+void HtmlPage::AddHeading(const std::string& text) { body_ += "<h2>" + EscapeMarkup(text) + "</h2>\n"; }
 
-void HtmlPage::AddHeading(const std::string& text) { body_ += "<h2>" + EscapeHtml(text) + "</h2>\n"; }
+void HtmlPage::AddParagraph(const std::string& text) { body_ += "<p>" + EscapeMarkup(text) + "</p>\n"; }
 
-void HtmlPage::AddParagraph(const std::string& text) { body_ += "<p>" + EscapeHtml(text) + "</p>\n"; }
-
-void HtmlPage::AddNote(const std::string& text) { body_ += "<p class=\"note\">" + EscapeHtml(text) + "</p>\n"; }
+void HtmlPage::AddNote(const std::string& text) { body_ += "<p class=\"note\">" + EscapeMarkup(text) + "</p>\n"; }
 
 void HtmlPage::AddTable(const std::vector<std::pair<std::string, std::string>>& rows) {
   body_ += "<table>\n";
   for (const auto& [name, value] : rows) {
-    body_ += "<tr><th>" + EscapeHtml(name) + "</th><td>" + EscapeHtml(value) + "</td></tr>\n";
+    body_ += "<tr><th>" + EscapeMarkup(name) + "</th><td>" + EscapeMarkup(value) + "</td></tr>\n";
   }
   body_ += "</table>\n";
 }
 
 void HtmlPage::AddImage(const std::filesystem::path& png, const std::string& caption) {
-  body_ += "<figure><img alt=\"" + EscapeHtml(caption) + "\" src=\"data:image/png;base64," + Base64(ReadFile(png)) +
-           "\"><figcaption>" + EscapeHtml(caption) + "</figcaption></figure>\n";
+  body_ += "<figure><img alt=\"" + EscapeMarkup(caption) + "\" src=\"data:image/png;base64," + Base64(ReadFile(png)) +
+           "\"><figcaption>" + EscapeMarkup(caption) + "</figcaption></figure>\n";
 }
 
 std::string HtmlPage::Render() const {
@@ -90,8 +77,8 @@ table { border-collapse: collapse; font-size: 0.9em; } th, td { padding: 2px 8px
 th { font-weight: normal; color: #555; } .note { background: #fff6dd; padding: 4px 8px; }
 </style>
 )";
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + EscapeHtml(title_) +
-         "</title>\n" + kStyle + kImageCheck + "</head>\n<body>\n<h1>" + EscapeHtml(title_) + "</h1>\n" + body_ +
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + EscapeMarkup(title_) +
+         "</title>\n" + kStyle + kImageCheck + "</head>\n<body>\n<h1>" + EscapeMarkup(title_) + "</h1>\n" + body_ +
          "</body>\n</html>\n";
 }
 

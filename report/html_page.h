@@ -32,7 +32,5 @@ class HtmlPage {
 
 // RFC 4648 base64 of `bytes`.
 std::string Base64(const std::string& bytes);
-// Text with &, <, >, " escaped for HTML.
-std::string EscapeHtml(const std::string& text);
 
 }  // namespace softbench::report
