@@ -272,6 +272,15 @@ void PrintRow(const char* name, const learning::PredictorScore& s) {
 
 double Gain(double network, double nn) { return nn > 0 ? 1 - network / nn : NAN; }
 
+// One force level's mean errors of network / nearest neighbour / interpolation over `count` queries.
+// A level can get no query: its cycle lies beyond the compared frames, or none of its frames squeezes.
+std::string LevelMeans(const double* mean, int count) {
+  if (count == 0) return "     n/a (no query)";
+  char text[64];
+  std::snprintf(text, sizeof text, "%8.3f / %8.3f / %8.3f  (%d)", mean[0], mean[1], mean[2], count);
+  return text;
+}
+
 void RunCompare(const CompareFlags& flags) {
   // 1. The model and the very samples it was trained on (the baselines need them).
   std::error_code ec;  // a name too long for the system is no model file either
@@ -552,15 +561,8 @@ void RunCompare(const CompareFlags& flags) {
     const double mean[3] = {n ? sums[0] / n : NAN, n ? sums[1] / n : NAN, n ? sums[2] / n : NAN};
     double tracked_mean[3];
     for (int i = 0; i < 3; ++i) tracked_mean[i] = tracked_n ? tracked_sums[i] / tracked_n : NAN;
-    // A level can get no query: its cycle lies beyond the compared frames, or none of its frames squeezes.
-    const auto three = [](const double* m, int count) {
-      if (count == 0) return std::string("     n/a (no query)");
-      char text[64];
-      std::snprintf(text, sizeof text, "%8.3f / %8.3f / %8.3f  (%d)", m[0], m[1], m[2], count);
-      return std::string(text);
-    };
-    std::printf("    %6.2f deg: %s; tracked %s\n", unseen[level], three(mean, n).c_str(),
-                three(tracked_mean, tracked_n).c_str());
+    std::printf("    %6.2f deg: %s; tracked %s\n", unseen[level], LevelMeans(mean, n).c_str(),
+                LevelMeans(tracked_mean, tracked_n).c_str());
     const auto num = NumberOrNull;
     levels.push_back({{"peak_deg", unseen[level]},
                       {"queries", n},
