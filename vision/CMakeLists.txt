@@ -1,3 +1,13 @@
+# FFmpeg's decoding alone (vision/video_decoder.h), for the decoder program and its tests.
+softbench_library(video_decode
+  SOURCES video_decoder.cc
+  PUBLIC_LIBS opencv_core PkgConfig::LIBAV)  # headers only of common/ and dataset/
+add_executable(softbench-video-decoder video_decoder_main.cc)
+target_compile_options(softbench-video-decoder PRIVATE ${SOFTBENCH_WARNINGS})
+target_link_libraries(softbench-video-decoder PRIVATE softbench::video_decode)
+softbench_sanitizer_defaults(softbench-video-decoder)
+set_target_properties(softbench-video-decoder PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps)
+
 # softbench_vision: segmentation, neural-gas tracking, baselines and metrics (issue 3).
 # Depends on OpenCV, FFmpeg (video input) and Eigen (and the plain dataset types) only: never on sim/ or MuJoCo.
 softbench_library(vision
@@ -19,5 +29,10 @@ softbench_library(vision
     polygon.cc
     recording_import.cc
     track_recording.cc
-    video_decoder.cc
-  PUBLIC_LIBS softbench::common softbench::dataset Eigen3::Eigen ${OpenCV_LIBS} PkgConfig::LIBAV)
+    video_decoder_process.cc
+  PUBLIC_LIBS softbench::common softbench::dataset softbench::video_decode Eigen3::Eigen ${OpenCV_LIBS})
+# Videos are decoded by a program of their own, run as a child process (vision/video_decoder_process.h
+# says why). It sits beside softbench in the build tree; test programs elsewhere find it by this path.
+add_dependencies(softbench_vision softbench-video-decoder)
+target_compile_definitions(softbench_vision PRIVATE
+  SOFTBENCH_VIDEO_DECODER_BUILD_PATH="$<TARGET_FILE:softbench-video-decoder>")

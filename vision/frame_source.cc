@@ -152,7 +152,7 @@ FrameSource::FrameSource(const fs::path& input, FrameSourceOptions options) : in
                      "an image folder or a dataset");
   }
   kind_ = InputKind::kVideo;
-  video_ = std::make_unique<VideoDecoder>(input);
+  video_ = std::make_unique<VideoDecoderProcess>(input);
   frame_count_ = video_->frame_count();
 }
 
@@ -165,7 +165,7 @@ bool FrameSource::Read(cv::Mat* bgr) {
       // count, a read error or refused packets still say that frames were lost, if not how many.
       const int seen = source_frame_ + 1;
       if (!std::exchange(ended_, true)) {
-        const std::string error = video_->damage().empty() ? "" : " (read error: " + video_->damage() + ")";
+        const std::string error = video_->damage().empty() ? "" : " (" + video_->damage() + ")";
         if (frame_count_ > seen) {
           NoteGap(seen, frame_count_ - seen,
                   "the video ends after frame " + std::to_string(seen - 1) + " but declares " +

@@ -1,8 +1,8 @@
 #pragma once
 // Frames streamed one at a time from a softbench dataset folder (DIR/dataset.json + DIR/frames/),
 // a folder of PNG/JPEG images (in natural order of their names: frame2 before frame10; DIR/frames/ is
-// used when DIR holds no image), or a video file (FFmpeg, vision/video_decoder.h). Only the current
-// frame is held, so memory stays flat.
+// used when DIR holds no image), or a video file (FFmpeg, vision/video_decoder.h, run in a child
+// process: vision/video_decoder_process.h). Only the current frame is held, so memory stays flat.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -14,6 +14,7 @@
 
 #include "dataset/dataset.h"
 #include "vision/video_decoder.h"
+#include "vision/video_decoder_process.h"
 
 namespace softbench::vision {
 
@@ -85,7 +86,7 @@ class FrameSource {
   InputKind kind_ = InputKind::kImageFolder;
   std::optional<dataset::DatasetInfo> info_;
   std::vector<std::filesystem::path> files_;
-  std::unique_ptr<VideoDecoder> video_;
+  std::unique_ptr<VideoDecoderProcess> video_;
   int frame_count_ = -1;
   int next_ = 0;
   cv::Size size_;

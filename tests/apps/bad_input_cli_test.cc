@@ -526,6 +526,14 @@ const std::map<std::string, Fixture>& RecordingFixtures() {
          WriteRecordingInputs(t, ds);
          WriteCutVideo(t, ds);
        }},
+      {"import-ffmpeg-heap-corruption",
+       [](const fs::path& t, const fs::path& ds) {
+         WriteRecordingInputs(t, ds);
+         // Under ASan the decoder does not crash on it but loses the same frames: the message's
+         // start is the same, its end names the decoder's signal in a release build only.
+         fs::copy_file(fs::path(SOFTBENCH_SOURCE_DIR) / "tests/fuzz/third_party/ffmpeg-5.1-mpeg4-heap-corruption.mp4",
+                       t / "heap.mp4");
+       }},
       {"track-cut-video", [](const fs::path& t, const fs::path& ds) { WriteCutVideo(t, ds); }},
       {"eval-recording", MakeRecording},
       {"check-recording", MakeRecording},

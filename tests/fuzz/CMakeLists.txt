@@ -5,10 +5,9 @@
 # New inputs go to a scratch folder in the build tree, never into the committed corpus.
 set(SOFTBENCH_FUZZ_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the ctest smoke run")
 
-# REPLAY_ONLY: the smoke run replays the corpus without fuzzing (fuzz_video: FFmpeg 5.1's MPEG-4
-# decoder corrupts the heap on inputs the fuzzer reaches in seconds, a 20-s smoke run hit one after
-# ~600 executions; under ASan that shows as a bad-free only after other inputs, so the smoke would fail
-# at random; README.md and third_party/).
+# REPLAY_ONLY: the smoke run replays the corpus without fuzzing. (fuzz_video was replay-only while
+# FFmpeg 5.1's MPEG-4 heap corruption could hit the fuzzer's own process; videos are now decoded in a
+# child process, vision/video_decoder_process.h, and it fuzzes like the others.)
 function(softbench_add_fuzzer name)
   cmake_parse_arguments(ARG "REPLAY_ONLY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -43,4 +42,4 @@ endif()
 softbench_add_fuzzer(fuzz_dataset SOURCES fuzz_dataset.cc LIBS softbench::dataset)
 softbench_add_fuzzer(fuzz_model SOURCES fuzz_model.cc LIBS softbench::learning)
 softbench_add_fuzzer(fuzz_image SOURCES fuzz_image.cc LIBS softbench::vision)
-softbench_add_fuzzer(fuzz_video REPLAY_ONLY SOURCES fuzz_video.cc LIBS softbench::vision)
+softbench_add_fuzzer(fuzz_video SOURCES fuzz_video.cc LIBS softbench::vision)

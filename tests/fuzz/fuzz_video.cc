@@ -1,6 +1,8 @@
 // libFuzzer target: a video file as tracking input (vision/frame_source.h FrameSource on a file that
-// is not a folder, decoded by vision/video_decoder.h with FFmpeg). The bytes go to a temporary file,
-// as libavformat opens paths; up to four frames are read.
+// is not a folder, decoded by vision/video_decoder.h with FFmpeg in the child process of
+// vision/video_decoder_process.h). The bytes go to a temporary file, as libavformat opens paths; up
+// to four frames are read. FFmpeg runs in the decoder program, which is not built with libFuzzer's
+// coverage: the fuzzer mutates blindly there and follows coverage in the reading side only.
 #include <unistd.h>
 
 #include <cstddef>

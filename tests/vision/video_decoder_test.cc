@@ -1,11 +1,19 @@
 // VideoDecoder against clips written here with OpenCV's writer: the frames it gives back are the
 // frames that went in (lossless FFV1), in order, with the container's frame count; a frame over the
 // 4096x4096-pixel cap and a file that is no video are refused with the file's name.
+// VideoDecoderProcess, the same decoding in a child process: the same frames; a decoder that
+// crashes (FFmpeg's heap corruption, or a stand-in script killed at open and mid-stream), stalls,
+// sends garbage or is missing ends in an error naming the file, and no decoder is left running.
 #include "vision/video_decoder.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <stdlib.h>
+
+#include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +23,8 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/error.h"
+#include "vision/frame_source.h"
+#include "vision/video_decoder_process.h"
 
 namespace softbench::vision {
 namespace {
@@ -132,6 +142,130 @@ TEST_F(VideoDecoderTest, FileThatIsNoVideoIsRefusedNamingTheFile) {
   }
   EXPECT_THAT([&] { VideoDecoder decoder(text); },
               ThrowsMessage<InputError>(AllOf(HasSubstr(text.string()), HasSubstr("cannot open as a video"))));
+}
+
+// A stand-in for softbench-video-decoder: a shell script, run as the decoder through
+// SOFTBENCH_VIDEO_DECODER for as long as the object lives.
+class FakeDecoder {
+ public:
+  FakeDecoder(const fs::path& script, const std::string& body) {
+    {
+      std::ofstream(script) << "#!/bin/sh\n" << body << "\n";
+    }
+    fs::permissions(script, fs::perms::owner_all);
+    setenv("SOFTBENCH_VIDEO_DECODER", script.c_str(), 1);
+  }
+  ~FakeDecoder() { unsetenv("SOFTBENCH_VIDEO_DECODER"); }
+};
+
+TEST_F(VideoDecoderTest, ChildProcessGivesTheSameFramesAsDecodingInProcess) {
+  const cv::Size size(96, 64);
+  const fs::path clip = WriteClip("ffv1.avi", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), size, 8);
+  VideoDecoder here(clip);
+  VideoDecoderProcess child(clip);
+  EXPECT_EQ(child.frame_count(), here.frame_count());
+  cv::Mat expected, got;
+  int frames = 0;
+  while (here.Read(&expected)) {
+    ASSERT_TRUE(child.Read(&got)) << "frame " << frames;
+    EXPECT_EQ(cv::norm(got, expected, cv::NORM_INF), 0.0) << "frame " << frames;
+    EXPECT_EQ(child.frame_index(), here.frame_index());
+    ++frames;
+  }
+  EXPECT_EQ(frames, 8);
+  EXPECT_FALSE(child.Read(&got));
+  EXPECT_EQ(child.damage(), "");
+  EXPECT_EQ(child.skipped_packets(), 0);
+}
+
+TEST_F(VideoDecoderTest, ChildProcessPassesOnTheDecodersOwnError) {
+  const fs::path text = dir_ / "notes.avi";
+  {
+    std::ofstream(text) << "these are not the frames you are looking for\n";
+  }
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(text); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(text.string()), HasSubstr("cannot open as a video"))));
+}
+
+// The MP4 on which FFmpeg 5.1's MPEG-4 decoder corrupts the heap (tests/fuzz/README.md): in a child
+// process it costs the frames after the crash, reported as damage, instead of softbench itself.
+TEST_F(VideoDecoderTest, FfmpegHeapCorruptionIsReportedAsADamagedVideo) {
+  const fs::path clip = fs::path(SOFTBENCH_SOURCE_DIR) / "tests/fuzz/third_party/ffmpeg-5.1-mpeg4-heap-corruption.mp4";
+  auto read_all = [&](FrameSourceOptions options) {
+    FrameSource source(clip, options);
+    cv::Mat bgr;
+    while (source.Read(&bgr)) {
+    }
+    return source.gaps();
+  };
+  EXPECT_THAT([&] { read_all({}); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr(clip.string() + ": damaged video"),
+                                              HasSubstr("the decoder process was killed by signal"))));
+  const std::vector<FrameGap> gaps = read_all({/*allow_gaps=*/true});
+  ASSERT_EQ(gaps.size(), 1u);
+}
+
+TEST_F(VideoDecoderTest, DecoderKilledMidStreamEndsTheStreamWithTheSignal) {
+  const fs::path clip = WriteClip("ffv1.avi", cv::VideoWriter::fourcc('F', 'F', 'V', '1'), {96, 64}, 8);
+  // The real decoder's first 50,000 bytes (the opening record, two frames and part of the third:
+  // 18,432 bytes each), then a segmentation fault.
+  const std::string real = VideoDecoderProgram().string();
+  FakeDecoder fake(dir_ / "crashing.sh", "'" + real + "' \"$1\" | head -c 50000\nkill -SEGV $$");
+  VideoDecoderProcess decoder(clip);
+  cv::Mat bgr;
+  EXPECT_TRUE(decoder.Read(&bgr));
+  EXPECT_TRUE(decoder.Read(&bgr));
+  EXPECT_FALSE(decoder.Read(&bgr));
+  EXPECT_EQ(decoder.damage(), "the decoder process was killed by signal 11 (Segmentation fault)");
+  EXPECT_FALSE(decoder.Read(&bgr)) << "the end stays the end";
+
+  FrameSource source(clip);
+  EXPECT_TRUE(source.Read(&bgr));
+  EXPECT_TRUE(source.Read(&bgr));
+  EXPECT_THAT([&] { source.Read(&bgr); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  ": damaged video, frames 2..7 missing (the video ends after frame 1 but declares 8 frames "
+                  "(the decoder process was killed by signal 11 (Segmentation fault)))")));
+}
+
+TEST_F(VideoDecoderTest, DecoderThatDiesAtOpenIsNamedWithItsSignal) {
+  FakeDecoder fake(dir_ / "dies.sh", "kill -ABRT $$");
+  const fs::path clip = dir_ / "any.avi";
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
+              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process was killed by "
+                                                        "signal 6 (Aborted))"));
+}
+
+TEST_F(VideoDecoderTest, DecoderThatStallsIsStoppedAndLeftNoProcessBehind) {
+  const fs::path pid_file = dir_ / "pid";
+  FakeDecoder fake(dir_ / "stalls.sh", "echo $$ > '" + pid_file.string() + "'\nexec sleep 60");
+  const fs::path clip = dir_ / "any.avi";
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip, std::chrono::milliseconds(300)); },
+              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process sent nothing "
+                                                        "for 300 ms and was stopped)"));
+  pid_t pid = 0;
+  std::ifstream(pid_file) >> pid;
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(kill(pid, 0), -1) << "the stalled decoder still runs";
+  EXPECT_EQ(errno, ESRCH);
+}
+
+TEST_F(VideoDecoderTest, DecoderThatSendsGarbageIsRefused) {
+  FakeDecoder fake(dir_ / "garbage.sh", "printf 'not a record, not a record, not a record'");
+  const fs::path clip = dir_ / "any.avi";
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
+              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process sent a "
+                                                        "malformed record)"));
+}
+
+TEST_F(VideoDecoderTest, MissingDecoderProgramIsNamed) {
+  FakeDecoder fake(dir_ / "unused.sh", "");
+  setenv("SOFTBENCH_VIDEO_DECODER", "/nonexistent/softbench-video-decoder", 1);
+  const fs::path clip = dir_ / "any.avi";
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
+              ThrowsMessage<InputError>(clip.string() + ": cannot decode the video: the decoder program "
+                                                        "/nonexistent/softbench-video-decoder cannot be run (No such "
+                                                        "file or directory; SOFTBENCH_VIDEO_DECODER may name it)"));
 }
 
 }  // namespace
