@@ -1,24 +1,17 @@
 // softbench material: a virtual compression test of a scene's object, against the material it declares.
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <stdexcept>
 
 #include "apps/commands.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "common/gnuplot_plot.h"
 #include "common/output_guard.h"
 #include "sim/material_compression.h"
 #include "sim/scene.h"
-
-extern char** environ;
 
 namespace softbench::apps {
 namespace fs = std::filesystem;
@@ -37,50 +30,37 @@ std::string CurveCsv(const sim::CompressionResult& r) {
   return x.str();
 }
 
-// A gnuplot string literal (single-quoted, quotes doubled).
-std::string GnuplotString(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
-}
-
-// Stress against strain, drawn by gnuplot (a plotting program users can re-run on the .gp file), with
-// the measured modulus in the title. Returns false if gnuplot is not installed.
-bool Plot(const fs::path& dir, const std::string& scene, const sim::CompressionResult& r, double target_kPa) {
+// Stress against strain, drawn by gnuplot (common/gnuplot_plot.h), with the measured modulus in the
+// title; compression.gp is the script with its data inline, for users to restyle and re-run. Returns
+// "" when drawn, else why not (gnuplot missing or failing costs the picture, not the measurement).
+std::string Plot(const fs::path& dir, const std::string& scene, const sim::CompressionResult& r, double target_kPa) {
   char title[200];
   std::snprintf(title, sizeof title, "%s: compression between two plates; apparent E %.1f kPa (target %s), nu %.2f",
                 scene.c_str(), r.youngs_modulus_Pa / 1000,
                 target_kPa > 0 ? (std::to_string(static_cast<int>(std::lround(target_kPa))) + " kPa").c_str() : "none",
                 r.poisson_ratio);
-  std::ostringstream gp;
-  gp << "set terminal pngcairo size 800,560 noenhanced\n"
-     << "set output " << GnuplotString((dir / "compression.png.part").string()) << "\n"
-     << "set datafile separator ','\n"
-     << "set key top left\n"
-     << "set grid\n"
-     << "set title " << GnuplotString(title) << "\n"
-     << "set xlabel 'nominal strain'\nset ylabel 'nominal stress (kPa)'\n"
-     << "plot " << GnuplotString((dir / "compression.csv").string())
-     << " using 1:4 skip 1 with lines lw 2 title 'measured'\n";
-  const fs::path script = dir / "compression.gp";
-  WriteFileAtomically(script, gp.str());
-  const std::string script_arg = script.string();
-  char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(script_arg.c_str()), nullptr};
-  pid_t pid;
-  const int spawn_error = posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
-  if (spawn_error == ENOENT) return false;
-  if (spawn_error != 0) throw std::runtime_error("cannot start gnuplot: " + std::string(std::strerror(spawn_error)));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waiting for gnuplot: " + std::string(std::strerror(errno)));
+  PlotSeries measured;
+  measured.title = "measured";
+  measured.line_width = 2;
+  for (const sim::CompressionSample& p : r.samples) {
+    measured.x.push_back(p.strain);
+    measured.y.push_back(p.stress_Pa / 1000);
   }
-  if (WIFSIGNALED(status)) throw std::runtime_error("gnuplot was killed by signal " + std::to_string(WTERMSIG(status)));
-  if (WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("gnuplot failed on " + script_arg + " (exit code " + std::to_string(WEXITSTATUS(status)) + ")");
+  PlotJob job;
+  job.plot.title = title;
+  job.plot.x_label = "nominal strain";
+  job.plot.y_label = "nominal stress (kPa)";
+  job.plot.width_px = 800;
+  job.plot.height_px = 560;
+  job.plot.series = {measured};
+  job.png = dir / "compression.png";
+  WriteFileAtomically(dir / "compression.gp", GnuplotScript({job}));
+  try {
+    RenderPlots({job});
+  } catch (const InputError& e) {
+    return e.what();
   }
-  // gnuplot wrote the picture under a temporary name: it appears whole or not at all.
-  fs::rename(dir / "compression.png.part", dir / "compression.png");
-  return true;
+  return "";
 }
 
 }  // namespace
@@ -118,7 +98,7 @@ void AddMaterialCommand(CLI::App& app) {
     const sim::CompressionResult r = sim::RunCompressionTest(scene, options);
     WriteFileAtomically(dir / "compression.csv", CurveCsv(r));
     const double target_kPa = scene.object.target_youngs_modulus_kPa;
-    const bool plotted = Plot(dir, scene.name, r, target_kPa);
+    const std::string no_plot = Plot(dir, scene.name, r, target_kPa);
     const double e_kPa = r.youngs_modulus_Pa / 1000;
     std::printf("rest height %.1f mm, cross-section %.1f cm2, force at %.0f %% strain %.2f N\n", 1000 * r.rest_height_m,
                 1e4 * r.cross_section_m2, 100 * a->max_strain, r.samples.back().force_N);
@@ -126,8 +106,10 @@ void AddMaterialCommand(CLI::App& app) {
     if (target_kPa > 0) std::printf("  (target %.2f kPa, %+.0f %%)", target_kPa, 100 * (e_kPa / target_kPa - 1));
     std::printf("\napparent Poisson ratio    %.3f", r.poisson_ratio);
     if (target_kPa > 0) std::printf("  (target %.3f)", scene.object.target_poisson_ratio);
-    std::printf("\nwrote %s%s\n", (dir / "compression.csv").string().c_str(),
-                plotted ? (", " + (dir / "compression.png").string()).c_str() : " (no plot: gnuplot is not installed)");
+    std::printf("\nwrote %s, %s%s\n", (dir / "compression.csv").string().c_str(),
+                (dir / "compression.gp").string().c_str(),
+                no_plot.empty() ? (", " + (dir / "compression.png").string()).c_str() : "");
+    if (!no_plot.empty()) std::fprintf(stderr, "warning: no compression.png: %s\n", no_plot.c_str());
     if (!a->json.empty()) {
       nlohmann::json j = {{"scene", scene.name},
                           {"youngs_modulus_kPa", e_kPa},

@@ -52,6 +52,9 @@ if(SOFTBENCH_BUILD_SIM)
   softbench_add_program_test(apps_regress_cli_test SOURCES regress_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
   # softbench report through the real program: a simulated dataset with results, a recording, bad input.
+  # material through the real program: its curve, gnuplot script and plot (~4 s).
+  softbench_add_program_test(apps_material_cli_test SOURCES material_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json ${OpenCV_LIBS})
   softbench_add_program_test(apps_report_cli_test SOURCES report_cli_test.cc LIBS softbench::common softbench::dataset)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
   add_test(NAME regress_ci

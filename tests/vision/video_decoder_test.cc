@@ -198,11 +198,16 @@ TEST_F(VideoDecoderTest, FfmpegHeapCorruptionIsReportedAsADamagedVideo) {
     }
     return source.gaps();
   };
+  // With glibc's allocator the decoder aborts ("the decoder process was killed by signal 6"); under
+  // ASan, whose allocator lays the heap out otherwise, it refuses the same frames without crashing.
+  // Either way frames 2 and 3 are lost and said to be.
   EXPECT_THAT([&] { read_all({}); },
-              ThrowsMessage<InputError>(AllOf(HasSubstr(clip.string() + ": damaged video"),
-                                              HasSubstr("the decoder process was killed by signal"))));
+              ThrowsMessage<InputError>(HasSubstr(clip.string() + ": damaged video, frames 2..3 missing (the video "
+                                                                  "ends after frame 1 but declares 4 frames")));
   const std::vector<FrameGap> gaps = read_all({/*allow_gaps=*/true});
   ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_EQ(gaps[0].first, 2);
+  EXPECT_EQ(gaps[0].count, 2);
 }
 
 TEST_F(VideoDecoderTest, DecoderKilledMidStreamEndsTheStreamWithTheSignal) {
