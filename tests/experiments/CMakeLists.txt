@@ -1,0 +1,3 @@
+# Tests of experiments/ (the pieces of the protocols; the whole runs are the apps CLI tests).
+softbench_add_test(experiments_unseen_force_comparison_test SOURCES unseen_force_comparison_test.cc
+  LIBS softbench::experiments)
