@@ -302,25 +302,34 @@ void SimulateCompareRun(const UnseenForceOptions& options, CompareRun* run_in_ou
   if (!run.reused) run.simulate_seconds = sim::GenerateDataset(scene, generate).seconds;
 }
 
-UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOptions& options) {
+namespace {
+
+// The compare run's reference nodes, the same tracker (or the same exact truth files) the model was
+// trained on, and how the model's nodes map onto them.
+struct References {
+  dataset::Track track;
+  fs::path track_file;
+  int contour_nodes = -1;  // compare-track nodes on the contour; -1: all (exact markers)
+  NodePairing pairing;
+  learning::ContourResampling compare_resampling;  // the model's, for the compare track's contour nodes
+  std::vector<int> passthrough;                     // compare-track node of each passed-through model node
+};
+
+References LoadReferences(const CompareRun& run, const UnseenForceOptions& options, const dataset::DatasetInfo& info) {
   const learning::ContourModel& model = run.model;
   const std::string model_file = options.model.string();
   const fs::path& out = run.out;
-  UnseenForceReport report;
-
-  // The reference nodes: the same tracker (or the same exact truth files) the model was trained on.
-  const dataset::DatasetPaths paths{out};
-  const dataset::DatasetInfo info = dataset::ReadInfo(paths.Info());
-  dataset::Track track;
-  int contour_nodes = -1;  // compare-track nodes on the contour; -1: all (exact markers)
-  NodePairing& pairing = report.pairing;
+  References refs;
+  dataset::Track& track = refs.track;
+  int& contour_nodes = refs.contour_nodes;
+  NodePairing& pairing = refs.pairing;
   const fs::path truth_track = TruthCounterpart(model.training.track, out);
   if (!truth_track.empty()) {
     track = learning::ReadTrackOrMarkers(truth_track, info.frame_count, dataset::ImageSize{info.width, info.height});
-    report.track = truth_track;
+    refs.track_file = truth_track;
   } else if (options.track.empty()) {
     track = TrackDataset(out, options.progress, &contour_nodes);
-    report.track = out / "track.csv";
+    refs.track_file = out / "track.csv";
   } else {
     // A track of this compare run made beforehand (e.g. by the tracker build that made the training
     // track): read, not re-tracked.
@@ -337,7 +346,7 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
       throw InputError("--contour-nodes = " + std::to_string(contour_nodes) + ", expected 3.." +
                        std::to_string(track.node_count) + " (the nodes of " + track_file + ")");
     }
-    report.track = fs::weakly_canonical(fs::absolute(options.track));
+    refs.track_file = fs::weakly_canonical(fs::absolute(options.track));
   }
   const int track_file_nodes = track.node_count;  // before grid points are appended
   if (!model.training.grid.empty()) {
@@ -353,8 +362,8 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
   // mode, points and centre), so reference node m is the boundary in the direction (or arc position) m,
   // as the model's output m is. Grid nodes the model passes through are paired as without resampling.
   const learning::ContourResampling& resampling = model.resampling;
-  learning::ContourResampling compare_resampling;  // the model's, for the compare track's contour nodes
-  std::vector<int> passthrough;                     // compare-track node of each passed-through model node
+  learning::ContourResampling& compare_resampling = refs.compare_resampling;
+  std::vector<int>& passthrough = refs.passthrough;
   if (resampling.enabled()) {
     compare_resampling = resampling;
     compare_resampling.contour_nodes = truth_track.empty() ? contour_nodes : track_file_nodes;
@@ -389,6 +398,93 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
   } else {
     pairing = PairByNearest(run.sets.all, track);
   }
+
+  return refs;
+}
+
+// Per unseen force level (the script cycle each query frame falls in): each predictor's mean error.
+void ScoreLevels(const CompareRun& run, double fps, UnseenForceReport* report_out) {
+  UnseenForceReport& report = *report_out;
+  const learning::ComparisonResult& result = report.result;
+  const int q_count = static_cast<int>(report.query_frames.size());
+  const std::vector<double>& unseen = run.unseen_peaks_deg;
+  const learning::PredictorScore* const scores[3] = {&result.network, &result.nearest_neighbour,
+                                                     &result.interpolation};
+  for (size_t level = 0; level < unseen.size(); ++level) {
+    LevelScore l;
+    l.peak_deg = unseen[level];
+    PredictorMeans sums{}, tracked_sums{};
+    for (int q = 0; q < q_count; ++q) {
+      const int cycle = sim::CycleIndexAt(run.scene.script, report.query_frames[q] / fps);
+      if (static_cast<size_t>(cycle) % unseen.size() != level) continue;
+      if (!report.tracked[q].empty()) {
+        for (int i = 0; i < 3; ++i) tracked_sums[i] += scores[i]->tracked_per_query[q].mean_px;
+        ++l.tracked_queries;
+      }
+      if (report.exact[q].empty()) continue;
+      for (int i = 0; i < 3; ++i) sums[i] += scores[i]->exact_per_query[q].mean_px;
+      ++l.exact_queries;
+    }
+    for (int i = 0; i < 3; ++i) {
+      l.exact_mean_px[i] = l.exact_queries ? sums[i] / l.exact_queries : NAN;
+      l.tracked_mean_px[i] = l.tracked_queries ? tracked_sums[i] / l.tracked_queries : NAN;
+    }
+    report.levels.push_back(l);
+  }
+
+}
+
+// How unseen the queries are (Coverage): near and far of the model's test samples' p90 distance.
+Coverage ScoreCoverage(const CompareRun& run, const UnseenForceReport& report) {
+  const learning::ComparisonResult& result = report.result;
+  const int q_count = static_cast<int>(report.query_frames.size());
+  const learning::PredictorScore* const scores[3] = {&result.network, &result.nearest_neighbour,
+                                                     &result.interpolation};
+  Coverage coverage;
+  const std::vector<double>& query_distance = result.predictions.nearest_distance;
+  std::vector<double> test_distance;
+  if (run.sets.test.size() > 0) {
+    test_distance = learning::PredictWithBaselines(run.model, run.sets.train, run.sets.test.inputs).nearest_distance;
+  }
+  coverage.test_p90 = Quantile(test_distance, 0.9);
+  coverage.test_median = Quantile(test_distance, 0.5);
+  coverage.query_median = Quantile(query_distance, 0.5);
+  coverage.query_p90 = Quantile(query_distance, 0.9);
+  PredictorMeans group_sums[2] = {{}, {}};
+  int counts[2] = {0, 0};
+  for (int q = 0; q < q_count; ++q) {
+    if (report.exact[q].empty()) continue;
+    const int far = std::isfinite(coverage.test_p90) && query_distance[q] > coverage.test_p90;
+    for (int i = 0; i < 3; ++i) group_sums[far][i] += scores[i]->exact_per_query[q].mean_px;
+    ++counts[far];
+  }
+  PredictorMeans* const group_means[2] = {&coverage.near_exact_mean_px, &coverage.far_exact_mean_px};
+  for (int g = 0; g < 2; ++g) {
+    for (int i = 0; i < 3; ++i) (*group_means[g])[i] = counts[g] ? group_sums[g][i] / counts[g] : NAN;
+  }
+  coverage.near_queries = counts[0];
+  coverage.far_queries = counts[1];
+
+  return coverage;
+}
+
+}  // namespace
+
+UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOptions& options) {
+  const learning::ContourModel& model = run.model;
+  const fs::path& out = run.out;
+  const dataset::DatasetPaths paths{out};
+  const dataset::DatasetInfo info = dataset::ReadInfo(paths.Info());
+  const References refs = LoadReferences(run, options, info);
+  const dataset::Track& track = refs.track;
+  const int contour_nodes = refs.contour_nodes;
+  const learning::ContourResampling& resampling = model.resampling;
+  const learning::ContourResampling& compare_resampling = refs.compare_resampling;
+  const std::vector<int>& passthrough = refs.passthrough;
+  UnseenForceReport report;
+  report.track = refs.track_file;
+  report.pairing = refs.pairing;
+  const NodePairing& pairing = report.pairing;
 
   // The queries: squeezing frames, at most options.queries of them.
   const auto sensors = dataset::ReadSensors(paths.Sensors(), info.frame_count);
@@ -451,7 +547,6 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
   report.has_grid_nodes = static_cast<int>(report.on_contour.size()) < model.node_count && !report.on_contour.empty();
   const std::vector<int> exact_nodes = report.has_grid_nodes ? report.on_contour : std::vector<int>{};  // empty: all
   report.result = learning::CompareWithBaselines(model, run.sets.train, raw, tracked, exact, exact_nodes);
-  const learning::ComparisonResult& result = report.result;
   // The tracker itself against the exact boundary: what the tracked references are worth.
   learning::ContourError& tracker = report.tracker_vs_exact;
   int tracker_n = 0;
@@ -463,58 +558,8 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
   }
   if (tracker_n) tracker.mean_px /= tracker_n, tracker.hausdorff_px /= tracker_n;
 
-  // Per force level (the script cycle each query frame falls in): each predictor's mean error.
-  const std::vector<double>& unseen = run.unseen_peaks_deg;
-  const learning::PredictorScore* const scores[3] = {&result.network, &result.nearest_neighbour,
-                                                     &result.interpolation};
-  for (size_t level = 0; level < unseen.size(); ++level) {
-    LevelScore l;
-    l.peak_deg = unseen[level];
-    PredictorMeans sums{}, tracked_sums{};
-    for (int q = 0; q < q_count; ++q) {
-      const int cycle = sim::CycleIndexAt(run.scene.script, query_frames[q] / info.fps);
-      if (static_cast<size_t>(cycle) % unseen.size() != level) continue;
-      if (!tracked[q].empty()) {
-        for (int i = 0; i < 3; ++i) tracked_sums[i] += scores[i]->tracked_per_query[q].mean_px;
-        ++l.tracked_queries;
-      }
-      if (exact[q].empty()) continue;
-      for (int i = 0; i < 3; ++i) sums[i] += scores[i]->exact_per_query[q].mean_px;
-      ++l.exact_queries;
-    }
-    for (int i = 0; i < 3; ++i) {
-      l.exact_mean_px[i] = l.exact_queries ? sums[i] / l.exact_queries : NAN;
-      l.tracked_mean_px[i] = l.tracked_queries ? tracked_sums[i] / l.tracked_queries : NAN;
-    }
-    report.levels.push_back(l);
-  }
-
-  // How unseen the queries are (Coverage): near and far of the model's test samples' p90 distance.
-  Coverage& coverage = report.coverage;
-  const std::vector<double>& query_distance = result.predictions.nearest_distance;
-  std::vector<double> test_distance;
-  if (run.sets.test.size() > 0) {
-    test_distance = learning::PredictWithBaselines(model, run.sets.train, run.sets.test.inputs).nearest_distance;
-  }
-  coverage.test_p90 = Quantile(test_distance, 0.9);
-  coverage.test_median = Quantile(test_distance, 0.5);
-  coverage.query_median = Quantile(query_distance, 0.5);
-  coverage.query_p90 = Quantile(query_distance, 0.9);
-  PredictorMeans group_sums[2] = {{}, {}};
-  int counts[2] = {0, 0};
-  for (int q = 0; q < q_count; ++q) {
-    if (exact[q].empty()) continue;
-    const int far = std::isfinite(coverage.test_p90) && query_distance[q] > coverage.test_p90;
-    for (int i = 0; i < 3; ++i) group_sums[far][i] += scores[i]->exact_per_query[q].mean_px;
-    ++counts[far];
-  }
-  PredictorMeans* const group_means[2] = {&coverage.near_exact_mean_px, &coverage.far_exact_mean_px};
-  for (int g = 0; g < 2; ++g) {
-    for (int i = 0; i < 3; ++i) (*group_means[g])[i] = counts[g] ? group_sums[g][i] / counts[g] : NAN;
-  }
-  coverage.near_queries = counts[0];
-  coverage.far_queries = counts[1];
-
+  ScoreLevels(run, info.fps, &report);
+  report.coverage = ScoreCoverage(run, report);
   // Fig. 11 of the paper: two training grasps with (nearly) the same finger positions and different
   // forces; the network's estimate a quarter and three quarters of the way from one to the other must lie
   // between their contours, nearer the closer one.
