@@ -146,11 +146,12 @@ void RunCompare(const CompareFlags& flags) {
   for (const std::string& warning : run.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
   experiments::SimulateCompareRun(options, &run);
   const dataset::DatasetInfo& trained = run.sets.info;
+  const std::string took =
+      run.reused ? "reused" : std::to_string(static_cast<int>(std::lround(run.simulate_seconds))) + " s";
   std::printf("scene %s: trained peaks %s deg -> unseen %s deg; %d frames %dx%d, seed %llu -> %s (%s)\n",
-              run.scene.name.c_str(), experiments::JoinDegrees(run.trained_peaks_deg).c_str(), experiments::JoinDegrees(run.unseen_peaks_deg).c_str(),
-              run.scene.render.frames, trained.width, trained.height, static_cast<unsigned long long>(run.seed),
-              run.out.string().c_str(),
-              run.reused ? "reused" : (std::to_string(static_cast<int>(std::lround(run.simulate_seconds))) + " s").c_str());
+              run.scene.name.c_str(), experiments::JoinDegrees(run.trained_peaks_deg).c_str(),
+              experiments::JoinDegrees(run.unseen_peaks_deg).c_str(), run.scene.render.frames, trained.width,
+              trained.height, static_cast<unsigned long long>(run.seed), run.out.string().c_str(), took.c_str());
 
   const experiments::UnseenForceReport report = experiments::ScoreCompareRun(run, options);
   PrintScores(run, report);

@@ -25,6 +25,7 @@
 #include "dataset/dataset.h"
 #include "vision/contour_tracker.h"
 #include "vision/dataset_evaluation.h"
+#include "vision/evaluation_report.h"
 #include "vision/frame_source.h"
 #include "vision/hsv_threshold.h"
 #include "vision/metrics.h"
@@ -37,6 +38,7 @@ namespace fs = std::filesystem;
 using dataset::TrackStatus;
 using vision::ContourTracker;
 using vision::ContourTrackerParams;
+using vision::MsPerFrame;
 
 struct TrackFlags {
   std::string input;
@@ -59,7 +61,6 @@ struct EvalFlags {
   VisionFlags vision;
 };
 
-double Ms(double seconds, long frames) { return frames > 0 ? 1e3 * seconds / frames : 0.0; }
 
 
 // ---------------------------------------------------------------------------------------------
@@ -113,33 +114,67 @@ void RunTrack(const TrackFlags& flags) {
   const long moved = std::max<long>(1, t.fitted + t.lost - 1);
   std::printf("time: first frame %.2f ms (colour GNG %.2f, contour GNG %.2f); per motion frame: threshold %.3f, "
               "median %.3f, edges %.3f, fit %.3f ms; motion test %.3f ms/frame\n",
-              1e3 * t.first_frame_s, 1e3 * t.color_gng_s, 1e3 * t.contour_gng_s, Ms(t.segmentation.threshold_s, moved),
-              Ms(t.segmentation.median_s, moved), Ms(t.segmentation.edges_s, moved), Ms(t.fit_s, moved),
-              Ms(t.motion_s, std::max<long>(1, t.frames - 1)));
+              1e3 * t.first_frame_s, 1e3 * t.color_gng_s, 1e3 * t.contour_gng_s,
+              MsPerFrame(t.segmentation.threshold_s, moved), MsPerFrame(t.segmentation.median_s, moved),
+              MsPerFrame(t.segmentation.edges_s, moved), MsPerFrame(t.fit_s, moved),
+              MsPerFrame(t.motion_s, std::max<long>(1, t.frames - 1)));
 }
 
 // ---------------------------------------------------------------------------------------------
 // eval
 
-nlohmann::json TimesJson(const vision::TrackerTimes& t) {
-  const long later = std::max<long>(1, t.frames - 1);
-  const long moved = std::max<long>(1, t.fitted + t.lost - 1);
-  const double per_frame = t.motion_s + t.segmentation.threshold_s + t.segmentation.median_s +
-                           t.segmentation.edges_s + t.fit_s;
-  return {{"first_frame_ms", 1e3 * t.first_frame_s},
-          {"color_gng_ms", 1e3 * t.color_gng_s},
-          {"contour_gng_ms", 1e3 * t.contour_gng_s},
-          {"per_frame_ms", Ms(per_frame, later)},
-          {"per_frame_with_first_ms", Ms(per_frame + t.first_frame_s, t.frames)},
-          {"motion_ms_per_frame", Ms(t.motion_s, later)},
-          {"threshold_ms_per_motion_frame", Ms(t.segmentation.threshold_s, moved)},
-          {"median_ms_per_motion_frame", Ms(t.segmentation.median_s, moved)},
-          {"edges_ms_per_motion_frame", Ms(t.segmentation.edges_s, moved)},
-          {"fit_ms_per_motion_frame", Ms(t.fit_s, moved)},
-          {"frames", t.frames},
-          {"fitted", t.fitted},
-          {"held", t.held},
-          {"lost", t.lost}};
+// The table of the paper's Tables II and III on stdout: E of both segmentations, Hausdorff, times,
+// lost frames and swaps of both trackers, per-marker error.
+void PrintEvaluation(const vision::DatasetEvaluation& ev, const fs::path& root) {
+  const dataset::DatasetInfo& info = ev.info;
+  const bool given_track = ev.given_track;
+  const int frames = ev.frames;
+  const vision::TrackingScore& ng_stats = ev.ng;
+  const vision::TrackingScore cv_stats = ev.chan_vese ? *ev.chan_vese : vision::TrackingScore{};
+  const bool chan_vese = ev.chan_vese.has_value();
+  const vision::TrackerTimes& nt = ev.ng_times;
+  const double ratio = vision::FitTimeRatio(ev);
+  std::printf("%s (%s), %d frames, %dx%d\n", info.object.c_str(), root.filename().string().c_str(), frames, info.width,
+              info.height);
+  std::printf("  segmentation error E (eq. 1)      proposed %.5f   classical HSV %.5f\n", ev.e_proposed,
+              ev.e_classical);
+  std::printf("  %-32s %12s %12s\n", "tracking", "NG", "Chan-Vese");
+  // "-" where nothing was measured (Chan-Vese not run, or every frame lost), never "nan".
+  auto cell = [](double v, int decimals) {
+    char text[32] = "-";
+    if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    return std::string(text);
+  };
+  auto cvnum = [&](double v) { return chan_vese ? v : NAN; };
+  auto row = [&](const char* name, double ng, double cv, int decimals) {
+    std::printf("  %-32s %12s %12s\n", name, cell(ng, decimals).c_str(), cell(cvnum(cv), decimals).c_str());
+  };
+  const bool ng_measured = ng_stats.measured > 0, cv_measured = cv_stats.measured > 0;
+  row("mean Hausdorff (px)", ng_stats.Mean(), cv_stats.Mean(), 3);
+  row("max Hausdorff (px)", ng_measured ? ng_stats.hausdorff_max : NAN, cv_measured ? cv_stats.hausdorff_max : NAN, 3);
+  row("mean Hausdorff / diameter", ng_stats.MeanNorm(), cv_stats.MeanNorm(), 4);
+  if (!given_track) {
+    const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
+    const vision::TrackerTimes& ct = ev.chan_vese_times;
+    const double cv_fit = chan_vese ? MsPerFrame(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
+    const std::string times_ratio = std::isfinite(ratio) ? "   (Chan-Vese / NG " + cell(ratio, 1) + "x)" : "";
+    std::printf("  %-32s %12s %12s%s\n", "fit time per motion frame (ms)", cell(MsPerFrame(nt.fit_s, moved), 4).c_str(),
+                cell(cv_fit, 4).c_str(), times_ratio.c_str());
+    std::printf("  %-32s %12.4f\n", "NG pipeline per frame (ms)",
+                vision::TrackerTimesToJson(nt)["per_frame_ms"].get<double>());
+  }
+  std::printf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);
+  std::printf("  %-32s %12ld\n", "frames with node order swaps", ng_stats.swap_frames);
+  if (ev.markers) {
+    const vision::MarkerScore& m = *ev.markers;
+    std::printf("  per-marker error (px)            mean %.3f, first %d frames %.3f, last %d %.3f (drift %+.3f); "
+                "without the frame-0 offset %.3f\n",
+                m.mean_px, m.window_frames, m.first_window_px, m.window_frames, m.last_window_px,
+                m.last_window_px - m.first_window_px, m.displacement_mean_px);
+  }
+  if (ev.grid) {
+    std::printf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px, ev.grid->pairs);
+  }
 }
 
 void RunEval(const EvalFlags& flags) {
@@ -180,128 +215,12 @@ void RunEval(const EvalFlags& flags) {
   const vision::DatasetEvaluation ev = vision::EvaluateDataset(root, options);
   for (const std::string& w : ev.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (overlay) overlay->Commit();
-  const dataset::DatasetInfo& info = ev.info;
-  const vision::ContourTrackerParams& params = options.params;
-  const bool given_track = ev.given_track;
-  const int frames = ev.frames;
-  const vision::HsvColor& color = ev.color;
-  const cv::Rect& rect = ev.hsv_rect;
-  const vision::TrackingScore& ng_stats = ev.ng;
-  const vision::TrackingScore cv_stats = ev.chan_vese ? *ev.chan_vese : vision::TrackingScore{};
-  const bool chan_vese = ev.chan_vese.has_value();
-
-  // The report: a table like the paper's Tables II and III, and the same as JSON.
-  const vision::TrackerTimes& nt = ev.ng_times;
-  nlohmann::json j;
-  j["dataset"] = root.string();
-  j["object"] = info.object;
-  j["scene"] = info.scene;
-  j["frames"] = frames;
-  j["width"] = info.width;
-  j["height"] = info.height;
-  j["segmentation"] = {{"E_proposed", ev.e_proposed},
-                       {"E_classical_hsv", ev.e_classical},
-                       {"object_color", {{"h", color.h}, {"s", color.s}, {"v", color.v}}},
-                       {"classical_color",
-                        {{"h", ev.classical_color.h}, {"s", ev.classical_color.s}, {"v", ev.classical_color.v}}},
-                       {"hsv_rect", {rect.x, rect.y, rect.width, rect.height}},
-                       {"tolerance",
-                        {params.segmentation.tolerance.h, params.segmentation.tolerance.s,
-                         params.segmentation.tolerance.v}}};
-  nlohmann::json ng_json = {{"source", given_track ? flags.track : std::string("softbench ng tracker")},
-                            {"nodes", ev.nodes},
-                            {"contour_nodes", ev.contour_nodes},
-                            {"hausdorff_mean_px", NumberOrNull(ng_stats.Mean())},
-                            {"hausdorff_max_px", ng_stats.hausdorff_max},
-                            {"hausdorff_mean_normalized", NumberOrNull(ng_stats.MeanNorm())},
-                            {"lost_frames", ng_stats.lost},
-                            {"order_swap_frames", ng_stats.swap_frames},
-                            {"order_swaps", ng_stats.swaps}};
-  if (!given_track) ng_json["times"] = TimesJson(nt);
-  j["tracking"]["ng"] = ng_json;
-  double ratio = NAN;
-  if (chan_vese) {
-    const vision::TrackerTimes& ct = ev.chan_vese_times;
-    j["tracking"]["chan_vese"] = {{"hausdorff_mean_px", NumberOrNull(cv_stats.Mean())},
-                                  {"hausdorff_max_px", cv_stats.hausdorff_max},
-                                  {"hausdorff_mean_normalized", NumberOrNull(cv_stats.MeanNorm())},
-                                  {"lost_frames", cv_stats.lost},
-                                  {"times", TimesJson(ct)}};
-    if (!given_track && nt.fit_s > 0) ratio = ct.fit_s / nt.fit_s;
-    j["tracking"]["fit_time_ratio_chan_vese_over_ng"] = NumberOrNull(ratio);
+  PrintEvaluation(ev, root);
+  if (!flags.json.empty()) {
+    const std::string source = ev.given_track ? flags.track : std::string("softbench ng tracker");
+    WriteFileAtomically(flags.json, vision::EvaluationToJson(ev, root.string(), source).dump(2) + "\n");
   }
-  if (ev.markers) {
-    const vision::MarkerScore& m = *ev.markers;
-    j["markers"] = {{"pairs", m.pairs},
-                    {"mean_px", NumberOrNull(m.mean_px)},
-                    {"displacement_mean_px", NumberOrNull(m.displacement_mean_px)},
-                    {"window_frames", m.window_frames},
-                    {"first_window_px", NumberOrNull(m.first_window_px)},
-                    {"last_window_px", NumberOrNull(m.last_window_px)},
-                    {"drift_px", NumberOrNull(m.last_window_px - m.first_window_px)}};
-  }
-  if (ev.grid) {
-    const vision::MarkerScore& g = *ev.grid;
-    j["grid_markers"] = {{"pairs", g.pairs},
-                         {"mean_px", NumberOrNull(g.mean_px)},
-                         {"window_frames", g.window_frames},
-                         {"first_window_px", NumberOrNull(g.first_window_px)},
-                         {"last_window_px", NumberOrNull(g.last_window_px)}};
-  }
-
-  std::printf("%s (%s), %d frames, %dx%d\n", info.object.c_str(), root.filename().string().c_str(), frames, info.width,
-              info.height);
-  std::printf("  segmentation error E (eq. 1)      proposed %.5f   classical HSV %.5f\n", ev.e_proposed,
-              ev.e_classical);
-  std::printf("  %-32s %12s %12s\n", "tracking", "NG", "Chan-Vese");
-  // "-" where nothing was measured (Chan-Vese not run, or every frame lost), never "nan".
-  auto cell = [](double v, int decimals) {
-    char text[32] = "-";
-    if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return std::string(text);
-  };
-  auto cvnum = [&](double v) { return chan_vese ? v : NAN; };
-  auto row = [&](const char* name, double ng, double cv, int decimals) {
-    std::printf("  %-32s %12s %12s\n", name, cell(ng, decimals).c_str(), cell(cvnum(cv), decimals).c_str());
-  };
-  const bool ng_measured = ng_stats.measured > 0, cv_measured = cv_stats.measured > 0;
-  row("mean Hausdorff (px)", ng_stats.Mean(), cv_stats.Mean(), 3);
-  row("max Hausdorff (px)", ng_measured ? ng_stats.hausdorff_max : NAN, cv_measured ? cv_stats.hausdorff_max : NAN, 3);
-  row("mean Hausdorff / diameter", ng_stats.MeanNorm(), cv_stats.MeanNorm(), 4);
-  if (!given_track) {
-    const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
-    const vision::TrackerTimes& ct = ev.chan_vese_times;
-    const double cv_fit = chan_vese ? Ms(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
-    const std::string times_ratio = std::isfinite(ratio) ? "   (Chan-Vese / NG " + cell(ratio, 1) + "x)" : "";
-    std::printf("  %-32s %12s %12s%s\n", "fit time per motion frame (ms)", cell(Ms(nt.fit_s, moved), 4).c_str(),
-                cell(cv_fit, 4).c_str(), times_ratio.c_str());
-    std::printf("  %-32s %12.4f\n", "NG pipeline per frame (ms)", TimesJson(nt)["per_frame_ms"].get<double>());
-  }
-  std::printf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);
-  std::printf("  %-32s %12ld\n", "frames with node order swaps", ng_stats.swap_frames);
-  if (ev.markers) {
-    const vision::MarkerScore& m = *ev.markers;
-    std::printf("  per-marker error (px)            mean %.3f, first %d frames %.3f, last %d %.3f (drift %+.3f); "
-                "without the frame-0 offset %.3f\n",
-                m.mean_px, m.window_frames, m.first_window_px, m.window_frames, m.last_window_px,
-                m.last_window_px - m.first_window_px, m.displacement_mean_px);
-  }
-  if (ev.grid) {
-    std::printf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px, ev.grid->pairs);
-  }
-  if (!flags.json.empty()) WriteFileAtomically(flags.json, j.dump(2) + "\n");
-  if (!flags.per_frame.empty()) {
-    // One row per frame: what limits the means (docs/vision.md, "eval").
-    std::string csv = "frame,exact_parts,tracked_parts,hausdorff_ng_px,hausdorff_chan_vese_px,"
-                      "hausdorff_segmentation_px,swaps,marker_mean_px\n";
-    auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(); };
-    for (const vision::FrameScore& f : ev.per_frame) {
-      csv += std::to_string(f.frame) + "," + std::to_string(f.exact_parts) + "," + std::to_string(f.tracked_parts) +
-             "," + num(f.hausdorff_ng) + "," + num(f.hausdorff_chan_vese) + "," + num(f.hausdorff_segmentation) +
-             "," + std::to_string(f.swaps) + "," + num(f.marker_mean) + "\n";
-    }
-    WriteFileAtomically(flags.per_frame, csv);
-  }
+  if (!flags.per_frame.empty()) WriteFileAtomically(flags.per_frame, vision::PerFrameCsv(ev));
   if (const std::string wrote = WrittenLine(outputs); !wrote.empty()) std::printf("%s\n", wrote.c_str());
 }
 

@@ -16,6 +16,7 @@ softbench_library(vision
     color_segmentation.cc
     contour_tracker.cc
     dataset_evaluation.cc
+    evaluation_report.cc
     frame_source.cc
     growing_neural_gas.cc
     hsv_color.cc
@@ -30,7 +31,7 @@ softbench_library(vision
     recording_import.cc
     track_recording.cc
     video_decoder_process.cc
-  PUBLIC_LIBS softbench::common softbench::dataset softbench::video_decode Eigen3::Eigen ${OpenCV_LIBS})
+  PUBLIC_LIBS softbench::common softbench::dataset softbench::video_decode Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # Videos are decoded by a program of their own, run as a child process (vision/video_decoder_process.h
 # says why). It sits beside softbench in the build tree; test programs elsewhere find it by this path.
 add_dependencies(softbench_vision softbench-video-decoder)

@@ -10,3 +10,4 @@ softbench_add_test(vision_node_order_test SOURCES node_order_test.cc LIBS softbe
 softbench_add_test(vision_outline_match_test SOURCES outline_match_test.cc LIBS softbench::vision)
 softbench_add_test(vision_node_projection_test SOURCES node_projection_test.cc LIBS softbench::vision)
 softbench_add_test(vision_video_decoder_test SOURCES video_decoder_test.cc LIBS softbench::vision)
+softbench_add_test(vision_evaluation_report_test SOURCES evaluation_report_test.cc LIBS softbench::vision)

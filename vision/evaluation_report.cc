@@ -1,0 +1,115 @@
+#include "vision/evaluation_report.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/json_number.h"
+
+namespace softbench::vision {
+
+double MsPerFrame(double seconds, long frames) { return frames > 0 ? 1e3 * seconds / frames : 0.0; }
+
+nlohmann::json TrackerTimesToJson(const TrackerTimes& t) {
+  const long later = std::max<long>(1, t.frames - 1);
+  const long moved = std::max<long>(1, t.fitted + t.lost - 1);
+  const double per_frame = t.motion_s + t.segmentation.threshold_s + t.segmentation.median_s +
+                           t.segmentation.edges_s + t.fit_s;
+  return {{"first_frame_ms", 1e3 * t.first_frame_s},
+          {"color_gng_ms", 1e3 * t.color_gng_s},
+          {"contour_gng_ms", 1e3 * t.contour_gng_s},
+          {"per_frame_ms", MsPerFrame(per_frame, later)},
+          {"per_frame_with_first_ms", MsPerFrame(per_frame + t.first_frame_s, t.frames)},
+          {"motion_ms_per_frame", MsPerFrame(t.motion_s, later)},
+          {"threshold_ms_per_motion_frame", MsPerFrame(t.segmentation.threshold_s, moved)},
+          {"median_ms_per_motion_frame", MsPerFrame(t.segmentation.median_s, moved)},
+          {"edges_ms_per_motion_frame", MsPerFrame(t.segmentation.edges_s, moved)},
+          {"fit_ms_per_motion_frame", MsPerFrame(t.fit_s, moved)},
+          {"frames", t.frames},
+          {"fitted", t.fitted},
+          {"held", t.held},
+          {"lost", t.lost}};
+}
+
+namespace {
+
+nlohmann::json MarkersJson(const MarkerScore& m) {
+  return {{"pairs", m.pairs},
+          {"mean_px", NumberOrNull(m.mean_px)},
+          {"displacement_mean_px", NumberOrNull(m.displacement_mean_px)},
+          {"window_frames", m.window_frames},
+          {"first_window_px", NumberOrNull(m.first_window_px)},
+          {"last_window_px", NumberOrNull(m.last_window_px)},
+          {"drift_px", NumberOrNull(m.last_window_px - m.first_window_px)}};
+}
+
+nlohmann::json GridJson(const MarkerScore& g) {
+  return {{"pairs", g.pairs},
+          {"mean_px", NumberOrNull(g.mean_px)},
+          {"window_frames", g.window_frames},
+          {"first_window_px", NumberOrNull(g.first_window_px)},
+          {"last_window_px", NumberOrNull(g.last_window_px)}};
+}
+
+}  // namespace
+
+nlohmann::json EvaluationToJson(const DatasetEvaluation& ev, const std::string& dataset, const std::string& ng_source) {
+  const dataset::DatasetInfo& info = ev.info;
+  const cv::Rect& rect = ev.hsv_rect;
+  nlohmann::json j;
+  j["dataset"] = dataset;
+  j["object"] = info.object;
+  j["scene"] = info.scene;
+  j["frames"] = ev.frames;
+  j["width"] = info.width;
+  j["height"] = info.height;
+  j["segmentation"] = {{"E_proposed", ev.e_proposed},
+                       {"E_classical_hsv", ev.e_classical},
+                       {"object_color", {{"h", ev.color.h}, {"s", ev.color.s}, {"v", ev.color.v}}},
+                       {"classical_color",
+                        {{"h", ev.classical_color.h}, {"s", ev.classical_color.s}, {"v", ev.classical_color.v}}},
+                       {"hsv_rect", {rect.x, rect.y, rect.width, rect.height}},
+                       {"tolerance", {ev.tolerance.h, ev.tolerance.s, ev.tolerance.v}}};
+  const TrackingScore& ng = ev.ng;
+  nlohmann::json ng_json = {{"source", ng_source},
+                            {"nodes", ev.nodes},
+                            {"contour_nodes", ev.contour_nodes},
+                            {"hausdorff_mean_px", NumberOrNull(ng.Mean())},
+                            {"hausdorff_max_px", ng.hausdorff_max},
+                            {"hausdorff_mean_normalized", NumberOrNull(ng.MeanNorm())},
+                            {"lost_frames", ng.lost},
+                            {"order_swap_frames", ng.swap_frames},
+                            {"order_swaps", ng.swaps}};
+  if (!ev.given_track) ng_json["times"] = TrackerTimesToJson(ev.ng_times);
+  j["tracking"]["ng"] = ng_json;
+  if (ev.chan_vese) {
+    const TrackingScore& cv = *ev.chan_vese;
+    j["tracking"]["chan_vese"] = {{"hausdorff_mean_px", NumberOrNull(cv.Mean())},
+                                  {"hausdorff_max_px", cv.hausdorff_max},
+                                  {"hausdorff_mean_normalized", NumberOrNull(cv.MeanNorm())},
+                                  {"lost_frames", cv.lost},
+                                  {"times", TrackerTimesToJson(ev.chan_vese_times)}};
+    j["tracking"]["fit_time_ratio_chan_vese_over_ng"] = NumberOrNull(FitTimeRatio(ev));
+  }
+  if (ev.markers) j["markers"] = MarkersJson(*ev.markers);
+  if (ev.grid) j["grid_markers"] = GridJson(*ev.grid);
+  return j;
+}
+
+std::string PerFrameCsv(const DatasetEvaluation& ev) {
+  std::string csv = "frame,exact_parts,tracked_parts,hausdorff_ng_px,hausdorff_chan_vese_px,"
+                    "hausdorff_segmentation_px,swaps,marker_mean_px\n";
+  auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(); };
+  for (const FrameScore& f : ev.per_frame) {
+    csv += std::to_string(f.frame) + "," + std::to_string(f.exact_parts) + "," + std::to_string(f.tracked_parts) +
+           "," + num(f.hausdorff_ng) + "," + num(f.hausdorff_chan_vese) + "," + num(f.hausdorff_segmentation) + "," +
+           std::to_string(f.swaps) + "," + num(f.marker_mean) + "\n";
+  }
+  return csv;
+}
+
+double FitTimeRatio(const DatasetEvaluation& ev) {
+  if (!ev.chan_vese || ev.given_track || !(ev.ng_times.fit_s > 0)) return NAN;
+  return ev.chan_vese_times.fit_s / ev.ng_times.fit_s;
+}
+
+}  // namespace softbench::vision
