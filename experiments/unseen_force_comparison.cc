@@ -137,7 +137,10 @@ std::vector<int> SqueezeFrames(const std::vector<dataset::SensorSample>& sensors
   lo.fill(std::numeric_limits<double>::infinity());
   hi.fill(-std::numeric_limits<double>::infinity());
   for (const auto& s : sensors) {
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], s.finger_counts[i]), hi[i] = std::max(hi[i], s.finger_counts[i]);
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], s.finger_counts[i]);
+      hi[i] = std::max(hi[i], s.finger_counts[i]);
+    }
   }
   std::vector<int> frames;
   for (size_t f = 0; f < sensors.size(); ++f) {
@@ -668,7 +671,9 @@ nlohmann::json ToJson(const CompareRun& run, const UnseenForceReport& report, co
   j["resampling"] = learning::ToString(model.resampling.mode);
   j["track"] = report.track.string();
   j["between_two_forces"] = nlohmann::json::array();
-  for (const auto& b : report.between) j["between_two_forces"].push_back(nlohmann::json::parse(learning::BetweenForcesToJson(b)));
+  for (const auto& b : report.between) {
+    j["between_two_forces"].push_back(nlohmann::json::parse(learning::BetweenForcesToJson(b)));
+  }
   j["reused_dataset"] = run.reused;
   j["picture"] = picture.string();
   j["picture_frame"] = report.query_frames[report.shown_query];

@@ -1,0 +1,1 @@
+softbench_add_test(report_dataset_report_test SOURCES dataset_report_test.cc LIBS softbench::report)
