@@ -149,8 +149,8 @@ std::map<std::string, double> MeasureCase(const Suite& suite, const fs::path& di
   const auto t0 = std::chrono::steady_clock::now();
   const vision::FrameSource probe(dir);
   vision::EvaluationOptions options;
-  options.params = MakeParams(suite.tracker, probe.info());
-  if (!suite.tracker.hsv_rect.empty()) options.hsv_rect = ParseRect("tracker.hsv_rect", suite.tracker.hsv_rect);
+  options.params = vision::MakeParams(suite.tracker, probe.info());
+  if (!suite.tracker.hsv_rect.empty()) options.hsv_rect = vision::ParseRect("tracker.hsv_rect", suite.tracker.hsv_rect);
   options.chan_vese = Has(suite, "chan-vese");
   options.progress = !flags.quiet;
   const vision::DatasetEvaluation ev = vision::EvaluateDataset(dir, options);

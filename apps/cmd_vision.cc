@@ -45,7 +45,7 @@ struct TrackFlags {
   std::string method = "ng";
   std::string out;
   bool allow_gaps = false;
-  VisionFlags vision;
+  vision::TrackerSettings vision;
 };
 
 struct EvalFlags {
@@ -58,7 +58,7 @@ struct EvalFlags {
   bool force = false;
   bool no_chan_vese = false;
   int frames = 0;
-  VisionFlags vision;
+  vision::TrackerSettings vision;
 };
 
 
@@ -69,8 +69,10 @@ struct EvalFlags {
 void RunTrack(const TrackFlags& flags) {
   vision::FrameSource source(flags.input, vision::FrameSourceOptions{flags.allow_gaps});
   const bool is_dataset = source.kind() == vision::InputKind::kDataset;
-  ContourTrackerParams params = MakeParams(flags.vision, source.info());
-  WarnAboutIgnoredFlags(flags.vision, params);
+  ContourTrackerParams params = vision::MakeParams(flags.vision, source.info());
+  for (const std::string& w : vision::IgnoredSettings(flags.vision, params)) {
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
   if (flags.method == "chan-vese") params.method = vision::TrackMethod::kChanVese;
   const fs::path out = !flags.out.empty() ? fs::path(flags.out)
                        : is_dataset       ? fs::path(flags.input) / "track.csv"
@@ -80,7 +82,7 @@ void RunTrack(const TrackFlags& flags) {
       is_dataset ? dataset::DatasetPaths{flags.input}.Contents() : std::vector<fs::path>{flags.input};
   CheckOutputSparesInputs(out, inputs, "--out");
   std::optional<cv::Rect> hsv_rect;
-  if (flags.method == "hsv") hsv_rect = HsvRectangle(flags.vision, flags.input, is_dataset);
+  if (flags.method == "hsv") hsv_rect = vision::HsvRectangle(flags.vision, flags.input, is_dataset);
   // Streamed, so memory stays flat however long the recording; track.csv appears only when complete.
   // Ctrl-C stops after the frame in progress and removes the partial file.
   AtomicFileWriter track_csv(out);
@@ -188,12 +190,14 @@ void RunEval(const EvalFlags& flags) {
     info_of_root = probe.info();
   }
   vision::EvaluationOptions options;
-  options.params = MakeParams(flags.vision, info_of_root);
-  WarnAboutIgnoredFlags(flags.vision, options.params);
+  options.params = vision::MakeParams(flags.vision, info_of_root);
+  for (const std::string& w : vision::IgnoredSettings(flags.vision, options.params)) {
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
   options.frames = flags.frames;
   options.contour_nodes = flags.contour_nodes;
   options.chan_vese = !flags.no_chan_vese;
-  if (!flags.vision.hsv_rect.empty()) options.hsv_rect = ParseRect("--hsv-rect", flags.vision.hsv_rect);
+  if (!flags.vision.hsv_rect.empty()) options.hsv_rect = vision::ParseRect("--hsv-rect", flags.vision.hsv_rect);
   if (!flags.track.empty()) {
     fs::path t = flags.track;
     std::error_code ec;  // a name too long for the system is looked up as missing (the reader then says so)

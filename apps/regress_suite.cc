@@ -294,7 +294,7 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
     t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
                  "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes",
                  "realign", "seed"});
-    VisionFlags& v = s.tracker;
+    vision::TrackerSettings& v = s.tracker;
     if (t.Has("roi")) v.roi = t.String("roi");
     if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
     if (t.Has("tolerance")) v.tolerance = t.String("tolerance");
@@ -302,15 +302,15 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
       v.grid = t.String("grid");
       if (v.grid != "auto" && v.grid != "on" && v.grid != "off") t.Fail("grid", t.At("grid"), "auto, on or off");
     }
-    if (t.Has("node_spacing")) v.node_spacing = t.Number("node_spacing", kNodeSpacingRange.min, kNodeSpacingRange.max);
-    if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", kMaxNodesRange.min, kMaxNodesRange.max));
-    if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", kMotionThresholdRange.min, kMotionThresholdRange.max));
-    if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", kMedianRange.min, kMedianRange.max));
-    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", kRestoreRange.min, kRestoreRange.max));
-    if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", kArcWeightRange.min, kArcWeightRange.max);
-    if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", kNgEpochsRange.min, kNgEpochsRange.max));
-    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", kShadeMinValueRange.min, kShadeMinValueRange.max);
-    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", kCloseRange.min, kCloseRange.max));
+    if (t.Has("node_spacing")) v.node_spacing = t.Number("node_spacing", vision::kNodeSpacingRange.min, vision::kNodeSpacingRange.max);
+    if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", vision::kMaxNodesRange.min, vision::kMaxNodesRange.max));
+    if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", vision::kMotionThresholdRange.min, vision::kMotionThresholdRange.max));
+    if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", vision::kMedianRange.min, vision::kMedianRange.max));
+    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", vision::kRestoreRange.min, vision::kRestoreRange.max));
+    if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", vision::kArcWeightRange.min, vision::kArcWeightRange.max);
+    if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", vision::kNgEpochsRange.min, vision::kNgEpochsRange.max));
+    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", vision::kShadeMinValueRange.min, vision::kShadeMinValueRange.max);
+    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", vision::kCloseRange.min, vision::kCloseRange.max));
     if (t.Has("node_order")) {
       v.node_order = t.String("node_order");
       if (v.node_order != "on" && v.node_order != "off") t.Fail("node_order", t.At("node_order"), "on or off");
@@ -321,10 +321,10 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
         t.Fail("project_nodes", t.At("project_nodes"), "on or off");
       }
     }
-    if (t.Has("realign")) v.realign = t.Number("realign", kRealignRange.min, kRealignRange.max);
+    if (t.Has("realign")) v.realign = t.Number("realign", vision::kRealignRange.min, vision::kRealignRange.max);
     if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
     try {
-      MakeParams(v, std::nullopt);
+      vision::MakeParams(v, std::nullopt);
     } catch (const InputError& e) {
       throw InputError(file + ": tracker: " + e.what());
     }

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/vision_options.h"
+#include "vision/tracker_settings.h"
 
 namespace softbench::apps::regress {
 
@@ -58,7 +58,7 @@ struct Suite {
   std::vector<int> frames;           // >= 1 each, each >= 2
   std::vector<std::pair<int, int>> sizes;  // width, height
   std::vector<std::string> methods;  // subset of kMethods, >= 1
-  VisionFlags tracker;               // tracker overrides ("tracker"), as the track flags
+  vision::TrackerSettings tracker;               // tracker overrides ("tracker"), as the track flags
   LearningSettings learning;         // ("learning")
   std::map<std::string, Tolerance> tolerances;  // metric name ("E") or method.metric ("hsv.E")
 

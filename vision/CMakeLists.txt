@@ -30,6 +30,7 @@ softbench_library(vision
     polygon.cc
     recording_import.cc
     track_recording.cc
+    tracker_settings.cc
     video_decoder_process.cc
   PUBLIC_LIBS softbench::common softbench::dataset softbench::video_decode Eigen3::Eigen nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 # Videos are decoded by a program of their own, run as a child process (vision/video_decoder_process.h

@@ -1,0 +1,100 @@
+#include "vision/tracker_settings.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/error.h"
+#include "vision/hsv_threshold.h"
+
+namespace softbench::vision {
+
+namespace fs = std::filesystem;
+
+std::vector<double> ParseNumbers(const std::string& flag, const std::string& text, size_t count,
+                                 const char* meaning) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    try {
+      size_t used = 0;
+      const double d = std::stod(cell, &used);
+      if (used != cell.size() || !std::isfinite(d)) throw std::invalid_argument(cell);
+      v.push_back(d);
+    } catch (const std::exception&) {
+      throw InputError(flag + " = '" + text + "': '" + cell + "' is not a finite number (expected " + meaning + ")");
+    }
+  }
+  if (v.size() != count) {
+    throw InputError(flag + " = '" + text + "': expected " + std::to_string(count) + " comma-separated values (" +
+                     meaning + ")");
+  }
+  return v;
+}
+
+cv::Rect ParseRect(const std::string& flag, const std::string& text) {
+  const auto v = ParseNumbers(flag, text, 4, "x,y,width,height in pixels");
+  const cv::Rect r(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
+  if (r.width <= 0 || r.height <= 0) throw InputError(flag + " = '" + text + "': width and height must be > 0");
+  return r;
+}
+
+std::vector<std::string> IgnoredSettings(const TrackerSettings& f, const ContourTrackerParams& params) {
+  std::vector<std::string> ignored;
+  if (f.close && !params.segmentation.detect_grid) {
+    ignored.push_back("--close " + std::to_string(*f.close) +
+                      " is ignored: grid points are not tracked (the closing runs only with them; --grid on tracks "
+                      "them)");
+  }
+  return ignored;
+}
+
+ContourTrackerParams MakeParams(const TrackerSettings& f, const std::optional<dataset::DatasetInfo>& info) {
+  ContourTrackerParams p;
+  if (!f.roi.empty()) p.segmentation.roi = ParseRect("--roi", f.roi);
+  if (!f.tolerance.empty()) {
+    const auto t = ParseNumbers("--tolerance", f.tolerance, 3, "h,s,v half-widths in [0,1]");
+    p.segmentation.tolerance = {t[0], t[1], t[2]};
+  }
+  bool grid = false;
+  if (f.grid == "on") {
+    grid = true;
+  } else if (f.grid == "auto") {
+    grid = info && info->has_grid;
+  }
+  if (grid) {
+    p.segmentation.detect_grid = true;
+    p.segmentation.close_ksize = f.close.value_or(7);
+  }
+  if (f.node_spacing) p.node_spacing_px = *f.node_spacing;
+  if (f.max_nodes) p.contour_gng.max_nodes = *f.max_nodes;
+  if (f.motion_threshold) p.motion_threshold = *f.motion_threshold;
+  if (f.median) p.segmentation.median_ksize = *f.median;
+  if (f.restore) p.segmentation.restore_px = *f.restore;
+  if (f.arc_weight) p.arc_weight = *f.arc_weight;
+  if (f.ng_epochs) p.ng.epochs = *f.ng_epochs;
+  p.keep_order = f.node_order != "off";
+  p.project_nodes = f.project_nodes != "off";
+  if (f.realign) p.realign_px = *f.realign;
+  if (f.shade_min_value) p.segmentation.shade_min_value = *f.shade_min_value;
+  p.segmentation.gng.seed = f.seed;
+  p.contour_gng.seed = f.seed;
+  p.ng.seed = f.seed;
+  p.Validate();
+  return p;
+}
+
+cv::Rect HsvRectangle(const TrackerSettings& f, const fs::path& dataset_root, bool is_dataset) {
+  if (!f.hsv_rect.empty()) return ParseRect("--hsv-rect", f.hsv_rect);
+  if (is_dataset) {
+    const fs::path mask_path = dataset::DatasetPaths{dataset_root}.Mask(0);
+    const cv::Mat mask = cv::imread(mask_path.string(), cv::IMREAD_GRAYSCALE);
+    if (!mask.empty()) return RectangleInsideMask(mask);
+  }
+  throw InputError("the classical HSV method needs --hsv-rect x,y,w,h (a rectangle inside the object on the "
+                   "first frame)");
+}
+
+}  // namespace softbench::vision
