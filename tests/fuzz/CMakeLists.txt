@@ -31,12 +31,11 @@ endfunction()
 
 if(SOFTBENCH_BUILD_SIM)
   softbench_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cc LIBS softbench::sim)
-  # The suite and baseline readers live in apps/ (the program's own layer): their sources are compiled
-  # in, as the apps tests do.
+  # The suite and baseline readers: experiments/regress_suite.h.
   softbench_add_fuzzer(fuzz_config
-    SOURCES fuzz_config.cc ${SOFTBENCH_SOURCE_DIR}/apps/regress_suite.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc
-      ${SOFTBENCH_SOURCE_DIR}/apps/flag_checks.cc
-    LIBS softbench::sim softbench::vision softbench::dataset CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+    SOURCES fuzz_config.cc
+    LIBS softbench::experiments softbench::sim softbench::vision softbench::dataset nlohmann_json::nlohmann_json
+      ${OpenCV_LIBS})
   target_compile_definitions(fuzz_config PRIVATE SOFTBENCH_SOURCE_DIR="${SOFTBENCH_SOURCE_DIR}")
 endif()
 softbench_add_fuzzer(fuzz_dataset SOURCES fuzz_dataset.cc LIBS softbench::dataset)

@@ -4,8 +4,8 @@
 // (tests/fuzz/README.md):
 //   0  sweep file (sim/sweep.h ParseSweep, what LoadSweep runs for `generate --sweep`; scene names are
 //      looked up in the source tree's scenes/, paths relative to the working folder)
-//   1  suite file (apps/regress_suite.h ParseSuite, `regress`)
-//   2  baseline file (apps/regress_suite.h ParseBaseline, `regress`), compared with the ci suite
+//   1  suite file (experiments/regress_suite.h ParseSuite, `regress`)
+//   2  baseline file (experiments/regress_suite.h ParseBaseline, `regress`), compared with the ci suite
 //   3  common/json_input.h ParseJson itself (a syntax error may end as nlohmann's parse_error, which
 //      every reader words for its file kind)
 #include <cmath>
@@ -16,13 +16,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/regress_suite.h"
+#include "experiments/regress_suite.h"
 #include "common/json_input.h"
 #include "sim/sweep.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {
-namespace regress = softbench::apps::regress;
+namespace regress = softbench::experiments::regress;
 using nlohmann::json;
 
 const regress::Suite& CiSuite() {

@@ -1,8 +1,8 @@
 #pragma once
 // `softbench regress` (docs/regress.md): the suite file (what to run), the baseline file (the numbers
 // a run is held to), and the comparison of a run's metrics with the baseline within per-metric
-// tolerances, printed as a table and as JUnit XML. No simulation here: apps/cmd_regress.cc runs the
-// suite and hands its numbers to these functions.
+// tolerances, printed as a table and as JUnit XML. No simulation here: experiments/regress_run.h
+// runs the suite's cases and hands their numbers to these functions.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -11,7 +11,7 @@
 
 #include "vision/tracker_settings.h"
 
-namespace softbench::apps::regress {
+namespace softbench::experiments::regress {
 
 inline constexpr const char* kSuiteFormat = "softbench-suite";
 inline constexpr const char* kBaselineFormat = "softbench-regress-baseline";
@@ -123,4 +123,4 @@ std::string FormatTable(const std::vector<Row>& rows);
 // `seconds`: wall time per case id.
 std::string ToJUnitXml(const Suite& suite, const std::vector<Row>& rows, const std::map<std::string, double>& seconds);
 
-}  // namespace softbench::apps::regress
+}  // namespace softbench::experiments::regress

@@ -1,4 +1,4 @@
-#include "apps/regress_suite.h"
+#include "experiments/regress_suite.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "common/json_input.h"
 #include "common/version.h"
 
-namespace softbench::apps::regress {
+namespace softbench::experiments::regress {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -541,4 +541,4 @@ std::string ToJUnitXml(const Suite& suite, const std::vector<Row>& rows, const s
   return out;
 }
 
-}  // namespace softbench::apps::regress
+}  // namespace softbench::experiments::regress
