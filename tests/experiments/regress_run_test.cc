@@ -4,19 +4,20 @@
 #include "experiments/regress_run.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "common/atomic_output.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench::experiments::regress {
 namespace {
 namespace fs = std::filesystem;
 
 TEST(RegressRunTest, CacheKeyFollowsTheSceneFileAndTheCaseOnly) {
-  const fs::path dir = fs::temp_directory_path() / ("softbench_regress_run_" + std::to_string(getpid()));
+  const ProcessTempDir temp("softbench_regress_run_");
+  const fs::path& dir = temp.path();
   fs::create_directories(dir);
   const fs::path scene = dir / "s.json";
   WriteFileAtomically(scene, "{\"name\": \"s\"}");
@@ -32,7 +33,6 @@ TEST(RegressRunTest, CacheKeyFollowsTheSceneFileAndTheCaseOnly) {
   WriteFileAtomically(scene, "{\"name\": \"s\", \"x\": 1}");
   EXPECT_NE(CacheKey(scene, c), key) << "an edited scene file";
   EXPECT_TRUE(key.contains("software_version"));
-  fs::remove_all(dir);
 }
 
 TEST(RegressRunTest, NoTestSamplesNoPredictionError) {

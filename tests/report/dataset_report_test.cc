@@ -5,13 +5,13 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench::report {
 namespace {
@@ -24,12 +24,9 @@ using ::testing::ThrowsMessage;
 
 class DatasetReportTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("softbench_dataset_report_" + std::to_string(getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  void SetUp() override { fs::create_directories(dir_); }
+  const ProcessTempDir temp_{"softbench_dataset_report_"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(DatasetReportTest, ResultFileIsTheGivenOneElseTheConventionalOneWhenItExists) {
