@@ -33,6 +33,10 @@ struct GenerateArgs {
   std::optional<double> background_change_s;
   std::optional<double> sensor_noise;
   std::optional<double> force_level;  // script.force_scale
+  std::string camera_model;            // preset of scene.camera_model
+  std::optional<double> camera_noise;  // camera_model.read_noise
+  std::optional<double> camera_blur;   // camera_model.blur_px
+  std::optional<int> camera_jpeg;      // camera_model.jpeg_quality
   std::string sweep;
   std::string shard;
   bool quiet = false;
@@ -71,6 +75,10 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
   }
   if (a.sensor_noise) scene.sensors.strain_noise_counts = *a.sensor_noise;
   if (a.force_level) scene.script.force_scale = *a.force_level;
+  if (!a.camera_model.empty()) scene.camera_model = sim::CameraModelPreset(a.camera_model, "--camera-model");
+  if (a.camera_noise) scene.camera_model.read_noise = *a.camera_noise;
+  if (a.camera_blur) scene.camera_model.blur_px = *a.camera_blur;
+  if (a.camera_jpeg) scene.camera_model.jpeg_quality = *a.camera_jpeg;
   scene.Validate("scene " + scene.name + " with command-line options");
 
   sim::GenerateOptions options;
@@ -163,9 +171,19 @@ void AddGenerateCommand(CLI::App& app) {
   CLI::Option* noise = cmd->add_option("--sensor-noise", a->sensor_noise, "Strain-gauge noise, standard deviation in counts");
   CLI::Option* force_level = cmd->add_option("--force-level", a->force_level,
                                              "Force level: multiplies every squeeze's depth (script.force_scale, in (0, 2])");
+  CLI::Option* camera = cmd->add_option("--camera-model", a->camera_model,
+                                        "Camera effects on the frames (truth stays exact): ideal, flea2-like, webcam-like "
+                                        "(docs/scenes.md, Camera model)");
+  CLI::Option* camera_noise = cmd->add_option("--camera-noise", a->camera_noise,
+                                              "Camera read noise, standard deviation in grey levels (0..64)");
+  CLI::Option* camera_blur = cmd->add_option("--camera-blur", a->camera_blur, "Camera defocus blur, Gaussian sigma in px (0..10)");
+  CLI::Option* camera_jpeg = cmd->add_option("--camera-jpeg", a->camera_jpeg, "Frames pass through JPEG at this quality (1..100; 0 = lossless)");
   CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "Sweep file (JSON, docs/sweeps.md): run its jobs into the --out folder");
   CLI::Option* shard = cmd->add_option("--shard", a->shard, "With --sweep: run only shard I of N (jobs i with i % N == I), e.g. 2/8");
-  for (CLI::Option* o : {scene, frames, size, fps, seed, drift, bg, noise, force_level}) sweep->excludes(o);
+  for (CLI::Option* o : {scene, frames, size, fps, seed, drift, bg, noise, force_level, camera, camera_noise, camera_blur,
+                         camera_jpeg}) {
+    sweep->excludes(o);
+  }
   shard->needs(sweep);
   cmd->add_flag("--quiet", a->quiet, "No progress bar");
   cmd->callback([a, cmd] {

@@ -192,6 +192,7 @@ DatasetInfo ParseInfo(const std::string& text, const std::string& source) {
   info.has_grid = OptionalField<bool>(j, "has_grid", false, source);
   info.has_truth = OptionalField<bool>(j, "has_truth", true, source);  // datasets before it were all simulated
   info.software_version = OptionalField<std::string>(j, "software_version", "", source);
+  info.camera_model = OptionalField<std::string>(j, "camera_model", "", source);
   if (const json* cam = OptionalObject(j, "camera", source)) {
     const std::string cs = source + " camera";
     info.intrinsics = {Field<double>(*cam, "fx", cs), Field<double>(*cam, "fy", cs),
@@ -251,6 +252,7 @@ std::string InfoToJson(const DatasetInfo& info) {
         {"strain_max_counts", k.strain_max_counts}}},
       {"software_version", info.software_version},
   };
+  if (!info.camera_model.empty()) j["camera_model"] = info.camera_model;
   return j.dump(2) + "\n";
 }
 

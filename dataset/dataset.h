@@ -61,6 +61,9 @@ struct DatasetInfo {
   CameraPose camera_pose;
   SensorCalibration calibration;
   std::string software_version;
+  // The camera effects the frames carry (sim/camera_model.h), in words; "" = an ideal camera (the
+  // field is then not written).
+  std::string camera_model;
 
   // Throws InputError listing every problem, each naming `source` and the field.
   void Validate(const std::string& source) const;

@@ -11,6 +11,7 @@ endif()
 softbench_library(sim
   SOURCES
     barrett_hand.cc
+    camera_model.cc
     ground_truth.cc
     hand_sensors.cc
     interaction_script.cc

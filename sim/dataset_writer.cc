@@ -203,7 +203,9 @@ std::string RunId(const std::string& scene_file_text, const Scene& s, uint64_t s
                             {"strain_noise_counts", s.sensors.strain_noise_counts},
                             {"force_scale", s.script.force_scale},
                             {"seed", seed}};
-  return Sha256Hex(scene_file_text + '\0' + overridable.dump());
+  // Only a non-ideal camera model enters the id, so that runs without one keep theirs.
+  const std::string camera = CameraModelSummary(s.camera_model);
+  return Sha256Hex(scene_file_text + '\0' + overridable.dump() + (camera.empty() ? "" : '\0' + camera));
 }
 
 GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& options) {

@@ -160,6 +160,17 @@ void Scene::Validate(const std::string& source) const {
   }
   need(camera.height_m > 0.1 && camera.height_m < 3, "camera.height_m", camera.height_m, "in (0.1, 3) m");
   need(camera.fovy_deg > 5 && camera.fovy_deg < 120, "camera.fovy_deg", camera.fovy_deg, "in (5, 120) degrees");
+  const CameraModelSpec& cm = camera_model;
+  need(cm.read_noise >= 0 && cm.read_noise <= 64, "camera_model.read_noise", cm.read_noise, "in [0, 64] grey levels");
+  need(cm.shot_noise >= 0 && cm.shot_noise <= 16, "camera_model.shot_noise", cm.shot_noise, "in [0, 16] grey levels");
+  need(cm.blur_px >= 0 && cm.blur_px <= 10, "camera_model.blur_px", cm.blur_px, "in [0, 10] px");
+  need(cm.vignetting >= 0 && cm.vignetting <= 0.8, "camera_model.vignetting", cm.vignetting, "in [0, 0.8]");
+  need(cm.exposure_drift >= 0 && cm.exposure_drift < 0.5, "camera_model.exposure_drift", cm.exposure_drift, "in [0, 0.5)");
+  need(cm.white_balance_drift >= 0 && cm.white_balance_drift < 0.3, "camera_model.white_balance_drift",
+       cm.white_balance_drift, "in [0, 0.3)");
+  need(cm.drift_period_s > 0 && cm.drift_period_s <= 1e6, "camera_model.drift_period_s", cm.drift_period_s, "in (0, 1e6] s");
+  need(cm.jpeg_quality >= 0 && cm.jpeg_quality <= 100, "camera_model.jpeg_quality", cm.jpeg_quality,
+       "in [0, 100] (0: lossless)");
   need(lighting.intensity > 0 && lighting.intensity <= 1.5, "lighting.intensity", lighting.intensity, "in (0, 1.5]");
   need(lighting.drift_amplitude >= 0 && lighting.drift_amplitude < 0.5, "lighting.drift_amplitude", lighting.drift_amplitude, "in [0, 0.5)");
   need(lighting.drift_period_s > 0, "lighting.drift_period_s", lighting.drift_period_s, "> 0");
@@ -292,6 +303,20 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     c.Read("height_m", s.camera.height_m);
     c.Read("fovy_deg", s.camera.fovy_deg);
     c.RejectUnknown();
+  }
+  if (root.Raw("camera_model")) {
+    FieldReader k = root.Child("camera_model");
+    k.Read("preset", s.camera_model.preset);
+    s.camera_model = CameraModelPreset(s.camera_model.preset, source);
+    k.Read("read_noise", s.camera_model.read_noise);
+    k.Read("shot_noise", s.camera_model.shot_noise);
+    k.Read("blur_px", s.camera_model.blur_px);
+    k.Read("vignetting", s.camera_model.vignetting);
+    k.Read("exposure_drift", s.camera_model.exposure_drift);
+    k.Read("white_balance_drift", s.camera_model.white_balance_drift);
+    k.Read("drift_period_s", s.camera_model.drift_period_s);
+    k.Read("jpeg_quality", s.camera_model.jpeg_quality);
+    k.RejectUnknown();
   }
   {
     FieldReader l = root.Child("lighting");

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/camera_model.h"
+
 namespace softbench::sim {
 
 using Rgb = std::array<double, 3>;  // linear colour components in [0, 1]
@@ -137,6 +139,7 @@ struct Scene {
   ObjectSpec object;
   PedestalSpec pedestal;
   CameraSpec camera;
+  CameraModelSpec camera_model;  // what a real camera adds to the rendered frames (off: ideal)
   LightingSpec lighting;
   BackgroundSpec background;
   SensorSpec sensors;

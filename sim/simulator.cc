@@ -93,6 +93,7 @@ struct Simulator::Impl {
   std::vector<double> rim_rest_facing_deg;  // how far each marker faced the camera at rest
   std::vector<SkinPoint> grid_points;  // skin vertices on printed grid lines (top face)
   std::vector<double> previous_xpos;
+  uint64_t seed = 0;                         // the run's seed (camera noise)
   ScriptSpec script;                         // the scene's script with seeded jitter applied
   double t0 = 0;                             // physics time of frame 0
   int next_frame = 0;
@@ -225,6 +226,7 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
   hp.stall_torque_Nm = scene_.hand.stall_torque_Nm;
   s.hand = std::make_unique<BarrettHand>(s.m, hp);
   s.sensors = std::make_unique<SensorModel>(scene_.sensors, seed);
+  s.seed = seed;
   s.camera_id = mj_name2id(s.m, mjOBJ_CAMERA, kTopCamera);
   s.object_body = mj_name2id(s.m, mjOBJ_BODY, kObjectBody);
   s.skin_id = s.m->nskin > 0 ? 0 : -1;
@@ -412,6 +414,8 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   s.renderer->UpdateScene(s.d, s.camera_id, s.show_all);
   cv::Mat depth_m;
   out->image = s.renderer->Draw(false, nullptr, s.options.ground_truth ? &depth_m : nullptr);
+  // The camera's own effects touch the colour frame only; truth below comes from the scene itself.
+  ApplyCameraModel(scene_.camera_model, out->state.time_s, s.seed, out->frame, &out->image);
   stage_clock.Lap(&StageTimes::render_s);
   if (!s.options.ground_truth) return true;
   const mjvScene& scn = s.renderer->scene();
@@ -486,6 +490,7 @@ dataset::DatasetInfo Simulator::Info() const {
   k.strain_noise_counts = scene_.sensors.strain_noise_counts;
   k.strain_max_counts = scene_.sensors.strain_max_counts;
   info.software_version = kSoftwareVersion;
+  info.camera_model = CameraModelSummary(scene_.camera_model);
   return info;
 }
 
