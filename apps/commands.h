@@ -17,5 +17,6 @@ void AddReportCommand(CLI::App& app);    // apps/cmd_report.cc: report (an HTML 
 void AddCompareCommand(CLI::App& app);   // apps/cmd_compare.cc: compare (needs sim)
 void AddRegressCommand(CLI::App& app);   // apps/cmd_regress.cc: regress (needs sim)
 void AddMaterialCommand(CLI::App& app);  // apps/cmd_material.cc: material (needs sim)
+void AddStressCommand(CLI::App& app);    // apps/cmd_stress.cc: stress (needs sim)
 
 }  // namespace softbench::apps

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   softbench::apps::AddCompareCommand(app);
   softbench::apps::AddRegressCommand(app);
   softbench::apps::AddMaterialCommand(app);
+  softbench::apps::AddStressCommand(app);
 #endif
   try {
     app.parse(argc, argv);

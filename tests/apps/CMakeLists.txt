@@ -55,6 +55,9 @@ if(SOFTBENCH_BUILD_SIM)
   # material through the real program: its curve, gnuplot script and plot (~4 s).
   softbench_add_program_test(apps_material_cli_test SOURCES material_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  # stress through the real program: a two-level sweep (~5 s).
+  softbench_add_program_test(apps_stress_cli_test SOURCES stress_cli_test.cc
+    LIBS softbench::common nlohmann_json::nlohmann_json)
   softbench_add_program_test(apps_report_cli_test SOURCES report_cli_test.cc LIBS softbench::common softbench::dataset)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
   add_test(NAME regress_ci
