@@ -1,5 +1,6 @@
 // The learning subcommands: train, predict, models (docs/learning.md). Each is a thin layer over
 // learning/: it reads files, calls the library, prints results. Bad input throws InputError (exit 2).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "apps/commands.h"
 #include "apps/flag_checks.h"
 #include "common/atomic_output.h"
@@ -17,10 +20,14 @@
 #include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
+#include "dataset/image_file.h"
+#include "learning/comparison.h"
+#include "learning/contour_metrics.h"
 #include "learning/contour_model.h"
 #include "learning/model_store.h"
 #include "learning/samples.h"
 #include "learning/training_data.h"
+#include "report/overlay_image.h"
 
 namespace softbench::apps {
 
@@ -181,7 +188,38 @@ struct PredictFlags {
   std::string csv;
   std::string out;
   std::optional<int> nodes;  // require a model of this node count
+  std::string dataset;       // with `frame`: the reading of that frame of this dataset
+  std::optional<int> frame;
+  std::string picture;       // with `dataset`: the frame with the predicted (and exact) contour drawn
 };
+
+// Fig. 12 of the paper as a picture: the frame whose sensors were given, the contour the model
+// predicts from them (magenta) and, on a simulated dataset, the exact contour (green), with the
+// prediction's mean distance to it.
+void DrawPrediction(const PredictFlags& flags, const dataset::DatasetInfo& info,
+                    const std::vector<dataset::Point2>& predicted) {
+  const dataset::DatasetPaths paths{flags.dataset};
+  const int f = *flags.frame;
+  const cv::Mat frame = cv::imread(paths.Frame(f).string(), cv::IMREAD_COLOR);
+  if (frame.empty()) throw InputError(paths.Frame(f).string() + ": missing or unreadable frame");
+  report::OverlayLayers layers;
+  layers.predicted_contour = predicted;
+  layers.label = "frame " + std::to_string(f);
+  if (info.has_truth) {
+    layers.exact_contour = dataset::ReadContours(paths.Contours(), info.frame_count)[f];
+    if (!layers.exact_contour.empty()) {
+      const learning::ContourError e = learning::CompareToPolygon(predicted, layers.exact_contour);
+      char text[96];
+      std::snprintf(text, sizeof text, ": predicted %.2f px mean, %.2f px Hausdorff", e.mean_px, e.hausdorff_px);
+      layers.label += text;
+      std::printf("frame %d: predicted contour %.3f px mean, %.3f px Hausdorff from the exact one\n", f, e.mean_px,
+                  e.hausdorff_px);
+    }
+  }
+  const int scale = std::max(1, std::min(4, 640 / std::max(1, info.width)));
+  dataset::WriteImageFile(flags.picture, report::DrawOverlay(frame, layers, scale));
+  std::printf("picture: %s\n", flags.picture.c_str());
+}
 
 // "1200,1300,1250" → three finite numbers, or InputError naming the flag.
 std::vector<double> ParseTriple(const std::string& text, const std::string& flag,
@@ -230,19 +268,42 @@ int FrameNumber(double v, const std::string& source, size_t row) {
 }
 
 void RunPredict(const PredictFlags& flags) {
-  const bool single = !flags.p.empty() || !flags.f.empty();
-  if (single == !flags.csv.empty()) {
-    throw InputError("predict: give either --p and --f (one reading) or --csv (many rows)");
+  const bool from_dataset = !flags.dataset.empty();
+  const bool single = !flags.p.empty() || !flags.f.empty() || from_dataset;
+  const int sources = (!flags.p.empty() || !flags.f.empty()) + !flags.csv.empty() + from_dataset;
+  if (sources != 1) {
+    throw InputError("predict: give one of --p and --f (one reading), --csv (many rows) or --dataset with --frame "
+                     "(a recorded frame's reading)");
   }
-  if (single && (flags.p.empty() || flags.f.empty())) {
+  if (from_dataset != flags.frame.has_value()) {
+    throw InputError(from_dataset ? "predict: --dataset needs --frame N" : "predict: --frame needs --dataset DIR");
+  }
+  if (!flags.picture.empty() && !from_dataset) {
+    throw InputError("predict: --picture needs --dataset and --frame (the frame to draw on)");
+  }
+  if (single && !from_dataset && (flags.p.empty() || flags.f.empty())) {
     throw InputError(std::string("predict: ") + (flags.p.empty() ? "--p" : "--f") +
                      " is missing (one reading needs both --p P1,P2,P3 and --f F1,F2,F3)");
   }
   // Inputs first, so a malformed flag is reported before the model file is even opened.
-  if (!flags.out.empty()) CheckOutputSparesInputs(flags.out, {flags.model, flags.csv}, "--out");
+  std::vector<fs::path> inputs_read = {flags.model, flags.csv};
+  if (from_dataset) {
+    const std::vector<fs::path> contents = dataset::DatasetPaths{flags.dataset}.Contents();
+    inputs_read.insert(inputs_read.end(), contents.begin(), contents.end());
+  }
+  CheckOutputsSpareInputs({{"--out", flags.out}, {"--picture", flags.picture}}, inputs_read);
   Eigen::MatrixXd inputs;
   std::vector<int> frames;
-  if (single) {
+  std::optional<dataset::DatasetInfo> info;
+  if (from_dataset) {
+    const dataset::DatasetPaths paths{flags.dataset};
+    info = dataset::ReadInfo(paths.Info());
+    if (*flags.frame < 0 || *flags.frame >= info->frame_count) {
+      throw InputError("--frame = " + std::to_string(*flags.frame) + ", expected 0.." +
+                       std::to_string(info->frame_count - 1) + " (the frames of " + flags.dataset + ")");
+    }
+    inputs = learning::InputsOf(dataset::ReadSensors(paths.Sensors(), info->frame_count)[*flags.frame]);
+  } else if (single) {
     const std::vector<double> p = ParseTriple(flags.p, "--p", "P1,P2,P3 finger encoder counts");
     const std::vector<double> f = ParseTriple(flags.f, "--f", "F1,F2,F3 strain counts");
     inputs.resize(learning::kInputCount, 1);
@@ -277,7 +338,9 @@ void RunPredict(const PredictFlags& flags) {
               FormatCsvNumber(contours(2 * k + 1, c)) + "\n";
     }
   }
+  if (!flags.picture.empty()) DrawPrediction(flags, *info, learning::ContourColumn(contours, 0));
   if (flags.out.empty()) {
+    if (!flags.picture.empty()) return;  // the picture was asked for, not the numbers on the terminal
     std::fputs(text.c_str(), stdout);
   } else {
     WriteFileAtomically(flags.out, text);
@@ -379,13 +442,20 @@ void AddLearningCommands(CLI::App& app) {
   // predict
   auto predict_flags = std::make_shared<PredictFlags>();
   CLI::App* predict = app.add_subcommand(
-      "predict", "Predict contours with a model: one reading (--p, --f) or many rows (--csv)");
+      "predict", "Predict contours with a model: one reading (--p, --f, or --dataset with --frame), or many rows "
+                 "(--csv); --picture draws the prediction over the frame");
   predict->add_option("model", predict_flags->model, "Model file")->required();
   predict->add_option("--p", predict_flags->p, "P1,P2,P3 finger encoder counts");
   predict->add_option("--f", predict_flags->f, "F1,F2,F3 strain-gauge counts");
   predict->add_option("--csv", predict_flags->csv,
                       "CSV with columns p1,p2,p3,f1,f2,f3 [,frame] (a sensors.csv works); writes "
                       "frame,node,x,y");
+  predict->add_option("--dataset", predict_flags->dataset,
+                      "With --frame: predict from that frame's reading in this dataset's sensors.csv");
+  predict->add_option("--frame", predict_flags->frame, "The frame of --dataset")->check(FiniteIn(0, 1e9));
+  predict->add_option("--picture", predict_flags->picture,
+                      "With --dataset: draw the predicted contour (and the exact one, when the dataset has truth) "
+                      "over the frame (Fig. 12 of the paper)");
   predict->add_option("--out", predict_flags->out, "Contour CSV to write; default stdout");
   predict->add_option("--nodes", predict_flags->nodes,
                       "Require a model of this many nodes (e.g. the tracker's node count)")

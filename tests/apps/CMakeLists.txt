@@ -2,7 +2,7 @@
 # The learning subcommands, in-process (apps/cmd_learning.cc compiled in) and through the program.
 softbench_add_test(apps_learning_cli_test
   SOURCES learning_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_learning.cc ${SOFTBENCH_SOURCE_DIR}/apps/flag_checks.cc
-  LIBS softbench::learning softbench::dataset CLI11::CLI11)
+  LIBS softbench::learning softbench::dataset softbench::report CLI11::CLI11)
 # The vision subcommands, in-process (apps/cmd_vision.cc compiled in).
 softbench_add_test(apps_vision_cli_test
   SOURCES vision_cli_test.cc ${SOFTBENCH_SOURCE_DIR}/apps/cmd_vision.cc ${SOFTBENCH_SOURCE_DIR}/apps/vision_options.cc

@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <array>
 #include <functional>
+#include <regex>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,6 +17,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands.h"
 #include "common/atomic_output.h"
@@ -111,6 +116,48 @@ TEST(LearningCliTest, PredictWritesOneContourForOneReading) {
   const CsvTable t = ReadCsv(out, {"node", "x", "y"});
   ASSERT_EQ(t.rows.size(), static_cast<size_t>(kNodes));
   EXPECT_EQ(t.rows[3][0], 3);
+}
+
+TEST(LearningCliTest, PredictTakesARecordedFramesReadingAndDrawsItOverTheFrame) {
+  const fs::path dir = TrainedModel().parent_path();
+  const fs::path model = TrainedModel();
+  // Frame 10's reading from the dataset: the same contour as the same numbers given by hand.
+  const dataset::SensorSample s = dataset::ReadSensors(dir / "sensors.csv", 400)[10];
+  const auto triple = [](const std::array<double, 3>& v) {
+    return FormatCsvNumber(v[0]) + "," + FormatCsvNumber(v[1]) + "," + FormatCsvNumber(v[2]);
+  };
+  RunSoftbench({"predict", model.string(), "--dataset", dir.string(), "--frame", "10", "--out",
+                (dir / "from_frame.csv").string()});
+  RunSoftbench({"predict", model.string(), "--p", triple(s.finger_counts), "--f", triple(s.strain_counts), "--out",
+                (dir / "by_hand.csv").string()});
+  EXPECT_EQ(ReadFile(dir / "from_frame.csv"), ReadFile(dir / "by_hand.csv"));
+
+  // --picture: the frame with the predicted contour drawn (a recording: no exact contour to add).
+  const std::string info = ReadFile(dir / "dataset.json");
+  ASSERT_THAT(info, HasSubstr("\"has_truth\": true"));
+  WriteFileAtomically(dir / "dataset.json",
+                      std::regex_replace(info, std::regex("\"has_truth\": true"), "\"has_truth\": false"));
+  fs::create_directories(dir / "frames");
+  cv::imwrite((dir / "frames" / dataset::FrameFileName(10)).string(), cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 40, 40)));
+  const fs::path picture = dir / "predicted.png";
+  const std::string out = RunSoftbench({"predict", model.string(), "--dataset", dir.string(), "--frame", "10",
+                                        "--picture", picture.string()});
+  WriteFileAtomically(dir / "dataset.json", info);
+  EXPECT_THAT(out, HasSubstr("picture: " + picture.string()));
+  const cv::Mat drawn = cv::imread(picture.string());
+  ASSERT_EQ(drawn.size(), cv::Size(640, 480)) << "a 320-px frame is drawn twice as large";
+  cv::Mat magenta;
+  cv::inRange(drawn, cv::Scalar(200, 0, 200), cv::Scalar(255, 80, 255), magenta);
+  EXPECT_GT(cv::countNonZero(magenta), 100) << "the predicted contour";
+
+  EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string(), "--frame", "400"}),
+              HasSubstr("--frame = 400, expected 0..399"));
+  EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string()}), HasSubstr("--dataset needs --frame N"));
+  EXPECT_THAT(ErrorOf({"predict", model.string(), "--p", "1,2,3", "--f", "4,5,6", "--picture", picture.string()}),
+              HasSubstr("--picture needs --dataset and --frame"));
+  EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string(), "--frame", "10", "--picture",
+                       (dir / "sensors.csv").string()}),
+              HasSubstr("a command never overwrites what it reads"));
 }
 
 TEST(LearningCliTest, PredictReadsManyRowsFromACsv) {
