@@ -116,6 +116,8 @@ TEST_F(OutputSafetyCliTest, TrainPredictSheetCheckNeverWriteOverTheirInputs) {
   }
   ExpectRefusedAndInputsKept("predict " + model + " --p 1200,1300,1250 --f 204,160,171 --out " + model);
   ExpectRefusedAndInputsKept("predict " + model + " --csv " + ds + "/sensors.csv --out " + ds + "/sensors.csv");
+  ExpectRefusedAndInputsKept("predict " + model + " --dataset " + ds + " --frame 0 --picture " + ds + "/frames/000000.png");
+  ExpectRefusedAndInputsKept("predict " + model + " --dataset " + ds + " --frame 0 --picture " + model);
   ExpectRefusedAndInputsKept("sheet " + ds + " --out " + ds + "/frames/000000.png");
   ExpectRefusedAndInputsKept("check " + ds + " --json " + ds + "/dataset.json");
 }
@@ -143,6 +145,8 @@ TEST_F(OutputSafetyCliTest, GenerateRegressMaterialNeverReplaceTheirInputFiles) 
   ExpectRefusedAndInputsKept("regress " + suite + " --quiet --cache " + (Root() / "cache").string() + " --junit " +
                              (Suite().parent_path() / "ci.baseline.json").string());
   ExpectRefusedAndInputsKept("material " + scene + " --json " + scene);
+  ExpectRefusedAndInputsKept("stress " + scene + " --levels 0 --frames 2 --size 160x120 --quiet --force --out " +
+                             Scene().parent_path().string());
 }
 
 TEST_F(OutputSafetyCliTest, ForceReplacesOnlyAFolderSoftbenchWrote) {
@@ -154,7 +158,8 @@ TEST_F(OutputSafetyCliTest, ForceReplacesOnlyAFolderSoftbenchWrote) {
   const std::string eval = "eval " + ds + " --track " + ds + "/track.csv --no-chan-vese";
   for (const std::string& args : {"generate --frames 2 --size 160x120 --quiet --force --out " + mine.string(),
                                   eval + " --overlay " + mine.string() + " --force",
-                                  "compare " + Model().string() + " --quiet --force --out " + mine.string()}) {
+                                  "compare " + Model().string() + " --quiet --force --out " + mine.string(),
+                                  "stress --levels 0 --frames 2 --size 160x120 --quiet --force --out " + mine.string()}) {
     const CliRun r = Softbench(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_THAT(r.output, HasSubstr("not written by softbench (no .softbench-output in it)")) << args;
