@@ -10,6 +10,7 @@
 #include "common/csv.h"
 #include "common/error.h"
 #include "dataset/manifest.h"
+#include "vision/recording_export.h"
 #include "vision/recording_import.h"
 
 namespace softbench::apps {
@@ -69,6 +70,30 @@ void AddDatasetCommands(CLI::App& app) {
     o.sensors = *sensors;
     o.out = *out;
     RunImport(o);
+  });
+
+  auto exp = std::make_shared<vision::ExportOptions>();
+  auto exp_dataset = std::make_shared<std::string>(), jpeg = std::make_shared<std::string>(),
+       video = std::make_shared<std::string>();
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "Write a dataset's frames as a camera recording would give them: a folder of JPEG files "
+                "(--jpeg DIR) or a video file (--video FILE); track reads either (docs/dataset.md)");
+  export_cmd->add_option("DATASET", *exp_dataset, "Dataset folder")->required();
+  CLI::Option* jpeg_opt = export_cmd->add_option("--jpeg", *jpeg, "Folder of NNNNNN.jpg files to write");
+  CLI::Option* video_opt = export_cmd->add_option("--video", *video, "Video file to write (.mp4, .avi, .mkv)");
+  jpeg_opt->excludes(video_opt);
+  export_cmd->add_option("--quality", exp->jpeg_quality, "JPEG quality 1..100")->capture_default_str();
+  export_cmd->add_option("--codec", exp->codec, "Video codec: h264, mpeg4, mjpg, ffv1 (lossless)")->capture_default_str();
+  export_cmd->add_flag("--force", exp->force, "Replace a --jpeg folder that softbench wrote");
+  export_cmd->add_flag("--quiet", [exp](int64_t) { exp->progress = false; }, "No progress bar");
+  export_cmd->callback([=] {
+    if (jpeg->empty() == video->empty()) throw InputError("export: give --jpeg DIR or --video FILE");
+    vision::ExportOptions o = *exp;
+    o.dataset = *exp_dataset;
+    o.format = jpeg->empty() ? vision::ExportFormat::kVideo : vision::ExportFormat::kJpegFolder;
+    o.out = jpeg->empty() ? *video : *jpeg;
+    const vision::ExportSummary s = vision::ExportFrames(o);
+    std::printf("wrote %s: %d frames (%s)\n", o.out.string().c_str(), s.frames, s.codec.c_str());
   });
 
   auto dataset = std::make_shared<std::string>();

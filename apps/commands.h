@@ -8,8 +8,8 @@ namespace softbench::apps {
 void AddScenesCommand(CLI::App& app);    // apps/cmd_scenes.cc
 void AddGenerateCommand(CLI::App& app);  // apps/cmd_generate.cc: generate (one scene or a sweep's shard)
 void AddSweepMergeCommand(CLI::App& app);  // apps/cmd_generate.cc: sweep-merge
-void AddCheckCommand(CLI::App& app);
-void AddDatasetCommands(CLI::App& app);  // apps/cmd_dataset.cc: import, verify    // apps/cmd_check.cc
+void AddCheckCommand(CLI::App& app);    // apps/cmd_check.cc
+void AddDatasetCommands(CLI::App& app);  // apps/cmd_dataset.cc: import, export, verify
 void AddSheetCommand(CLI::App& app);    // apps/cmd_sheet.cc
 void AddVisionCommands(CLI::App& app);   // apps/cmd_vision.cc: track, eval
 void AddLearningCommands(CLI::App& app); // apps/cmd_learning.cc: train, predict, models

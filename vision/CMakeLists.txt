@@ -28,6 +28,7 @@ softbench_library(vision
     outline_match.cc
     overlay.cc
     polygon.cc
+    recording_export.cc
     recording_import.cc
     track_recording.cc
     tracker_settings.cc

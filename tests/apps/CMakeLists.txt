@@ -58,6 +58,8 @@ if(SOFTBENCH_BUILD_SIM)
   # stress through the real program: a two-level sweep (~5 s).
   softbench_add_program_test(apps_stress_cli_test SOURCES stress_cli_test.cc
     LIBS softbench::common nlohmann_json::nlohmann_json)
+  # export through the real program: JPEG folder, lossless video tracked like the dataset (~5 s).
+  softbench_add_program_test(apps_export_cli_test SOURCES export_cli_test.cc LIBS softbench::common)
   softbench_add_program_test(apps_report_cli_test SOURCES report_cli_test.cc LIBS softbench::common softbench::dataset)
   # The ci accuracy suite against its committed baseline (docs/regress.md); scripts/test runs it.
   add_test(NAME regress_ci
