@@ -182,6 +182,48 @@ json ResultsToJson(const Results& results) {
   return j;
 }
 
+// A suite's "tracker" object: the track flags' names and ranges (vision/tracker_settings.h).
+vision::TrackerSettings ParseTracker(const Fields& t, const std::string& file) {
+  t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
+               "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes",
+               "realign", "seed"});
+  const auto number = [&](const char* name, vision::SettingRange r) { return t.Number(name, r.min, r.max); };
+  const auto integer = [&](const char* name, vision::SettingRange r) {
+    return static_cast<int>(t.Integer(name, r.min, r.max));
+  };
+  const auto on_off = [&](const char* name, std::string* value) {
+    *value = t.String(name);
+    if (*value != "on" && *value != "off") t.Fail(name, t.At(name), "on or off");
+  };
+  vision::TrackerSettings v;
+  if (t.Has("roi")) v.roi = t.String("roi");
+  if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
+  if (t.Has("tolerance")) v.tolerance = t.String("tolerance");
+  if (t.Has("grid")) {
+    v.grid = t.String("grid");
+    if (v.grid != "auto" && v.grid != "on" && v.grid != "off") t.Fail("grid", t.At("grid"), "auto, on or off");
+  }
+  if (t.Has("node_spacing")) v.node_spacing = number("node_spacing", vision::kNodeSpacingRange);
+  if (t.Has("max_nodes")) v.max_nodes = integer("max_nodes", vision::kMaxNodesRange);
+  if (t.Has("motion_threshold")) v.motion_threshold = integer("motion_threshold", vision::kMotionThresholdRange);
+  if (t.Has("median")) v.median = integer("median", vision::kMedianRange);
+  if (t.Has("restore")) v.restore = integer("restore", vision::kRestoreRange);
+  if (t.Has("arc_weight")) v.arc_weight = number("arc_weight", vision::kArcWeightRange);
+  if (t.Has("ng_epochs")) v.ng_epochs = integer("ng_epochs", vision::kNgEpochsRange);
+  if (t.Has("shade_min_value")) v.shade_min_value = number("shade_min_value", vision::kShadeMinValueRange);
+  if (t.Has("close")) v.close = integer("close", vision::kCloseRange);
+  if (t.Has("node_order")) on_off("node_order", &v.node_order);
+  if (t.Has("project_nodes")) on_off("project_nodes", &v.project_nodes);
+  if (t.Has("realign")) v.realign = number("realign", vision::kRealignRange);
+  if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
+  try {
+    vision::MakeParams(v, std::nullopt);
+  } catch (const InputError& e) {
+    throw InputError(file + ": tracker: " + e.what());
+  }
+  return v;
+}
+
 }  // namespace
 
 double Tolerance::Of(double baseline) const {
@@ -289,46 +331,7 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
   }
 
   // Tracker overrides: the names of the track flags, checked as the flags are.
-  if (f.Has("tracker")) {
-    const Fields t(f.At("tracker"), file, "tracker");
-    t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-                 "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes",
-                 "realign", "seed"});
-    vision::TrackerSettings& v = s.tracker;
-    if (t.Has("roi")) v.roi = t.String("roi");
-    if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
-    if (t.Has("tolerance")) v.tolerance = t.String("tolerance");
-    if (t.Has("grid")) {
-      v.grid = t.String("grid");
-      if (v.grid != "auto" && v.grid != "on" && v.grid != "off") t.Fail("grid", t.At("grid"), "auto, on or off");
-    }
-    if (t.Has("node_spacing")) v.node_spacing = t.Number("node_spacing", vision::kNodeSpacingRange.min, vision::kNodeSpacingRange.max);
-    if (t.Has("max_nodes")) v.max_nodes = static_cast<int>(t.Integer("max_nodes", vision::kMaxNodesRange.min, vision::kMaxNodesRange.max));
-    if (t.Has("motion_threshold")) v.motion_threshold = static_cast<int>(t.Integer("motion_threshold", vision::kMotionThresholdRange.min, vision::kMotionThresholdRange.max));
-    if (t.Has("median")) v.median = static_cast<int>(t.Integer("median", vision::kMedianRange.min, vision::kMedianRange.max));
-    if (t.Has("restore")) v.restore = static_cast<int>(t.Integer("restore", vision::kRestoreRange.min, vision::kRestoreRange.max));
-    if (t.Has("arc_weight")) v.arc_weight = t.Number("arc_weight", vision::kArcWeightRange.min, vision::kArcWeightRange.max);
-    if (t.Has("ng_epochs")) v.ng_epochs = static_cast<int>(t.Integer("ng_epochs", vision::kNgEpochsRange.min, vision::kNgEpochsRange.max));
-    if (t.Has("shade_min_value")) v.shade_min_value = t.Number("shade_min_value", vision::kShadeMinValueRange.min, vision::kShadeMinValueRange.max);
-    if (t.Has("close")) v.close = static_cast<int>(t.Integer("close", vision::kCloseRange.min, vision::kCloseRange.max));
-    if (t.Has("node_order")) {
-      v.node_order = t.String("node_order");
-      if (v.node_order != "on" && v.node_order != "off") t.Fail("node_order", t.At("node_order"), "on or off");
-    }
-    if (t.Has("project_nodes")) {
-      v.project_nodes = t.String("project_nodes");
-      if (v.project_nodes != "on" && v.project_nodes != "off") {
-        t.Fail("project_nodes", t.At("project_nodes"), "on or off");
-      }
-    }
-    if (t.Has("realign")) v.realign = t.Number("realign", vision::kRealignRange.min, vision::kRealignRange.max);
-    if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
-    try {
-      vision::MakeParams(v, std::nullopt);
-    } catch (const InputError& e) {
-      throw InputError(file + ": tracker: " + e.what());
-    }
-  }
+  if (f.Has("tracker")) s.tracker = ParseTracker(Fields(f.At("tracker"), file, "tracker"), file);
 
   // The learning step.
   if (f.Has("learning")) {
