@@ -37,6 +37,7 @@ struct GenerateArgs {
   std::optional<double> camera_noise;  // camera_model.read_noise
   std::optional<double> camera_blur;   // camera_model.blur_px
   std::optional<int> camera_jpeg;      // camera_model.jpeg_quality
+  bool clutter = false;                // sim::AddClutter
   std::string sweep;
   std::string shard;
   bool quiet = false;
@@ -79,6 +80,7 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
   if (a.camera_noise) scene.camera_model.read_noise = *a.camera_noise;
   if (a.camera_blur) scene.camera_model.blur_px = *a.camera_blur;
   if (a.camera_jpeg) scene.camera_model.jpeg_quality = *a.camera_jpeg;
+  if (a.clutter) sim::AddClutter(&scene);
   scene.Validate("scene " + scene.name + " with command-line options");
 
   sim::GenerateOptions options;
@@ -178,10 +180,13 @@ void AddGenerateCommand(CLI::App& app) {
                                               "Camera read noise, standard deviation in grey levels (0..64)");
   CLI::Option* camera_blur = cmd->add_option("--camera-blur", a->camera_blur, "Camera defocus blur, Gaussian sigma in px (0..10)");
   CLI::Option* camera_jpeg = cmd->add_option("--camera-jpeg", a->camera_jpeg, "Frames pass through JPEG at this quality (1..100; 0 = lossless)");
+  CLI::Option* clutter = cmd->add_flag("--clutter", a->clutter,
+                                       "A cloth-textured table and four distractors in the frame's corners (one of a "
+                                       "colour near the object's)");
   CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "Sweep file (JSON, docs/sweeps.md): run its jobs into the --out folder");
   CLI::Option* shard = cmd->add_option("--shard", a->shard, "With --sweep: run only shard I of N (jobs i with i % N == I), e.g. 2/8");
   for (CLI::Option* o : {scene, frames, size, fps, seed, drift, bg, noise, force_level, camera, camera_noise, camera_blur,
-                         camera_jpeg}) {
+                         camera_jpeg, clutter}) {
     sweep->excludes(o);
   }
   shard->needs(sweep);

@@ -205,7 +205,17 @@ std::string RunId(const std::string& scene_file_text, const Scene& s, uint64_t s
                             {"seed", seed}};
   // Only a non-ideal camera model enters the id, so that runs without one keep theirs.
   const std::string camera = CameraModelSummary(s.camera_model);
-  return Sha256Hex(scene_file_text + '\0' + overridable.dump() + (camera.empty() ? "" : '\0' + camera));
+  // The same for clutter (generate --clutter).
+  std::string clutter;
+  if (s.background.texture != "plain" || !s.background.distractors.empty()) {
+    json d = json::array();
+    for (const DistractorSpec& x : s.background.distractors) {
+      d.push_back({x.shape, x.color, x.position_m, x.size_m});
+    }
+    clutter = json{{"texture", s.background.texture}, {"distractors", d}}.dump();
+  }
+  return Sha256Hex(scene_file_text + '\0' + overridable.dump() + (camera.empty() ? "" : '\0' + camera) +
+                   (clutter.empty() ? "" : '\0' + clutter));
 }
 
 GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& options) {

@@ -1,5 +1,6 @@
 #include "sim/mjcf_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -25,6 +26,22 @@ int ShellElementCount(const std::array<int, 3>& count) {
 
 // The pedestal's geoms (world-fixed, group 2, palm-dark): a column on the palm and the plate the
 // object stands on.
+// The distractors on the table (not touched by anything: no contacts), each resting on it.
+std::string DistractorsMjcf(const Scene& s) {
+  std::ostringstream x;
+  for (size_t i = 0; i < s.background.distractors.size(); ++i) {
+    const DistractorSpec& d = s.background.distractors[i];
+    const double half_height = d.shape == "sphere" ? d.size_m[0] : d.size_m[2];
+    const std::string size = d.shape == "box"        ? V3(d.size_m[0], d.size_m[1], d.size_m[2])
+                             : d.shape == "cylinder" ? V(d.size_m[0]) + " " + V(d.size_m[2])
+                                                     : V(d.size_m[0]);
+    x << "    <geom name=\"distractor" << i << "\" type=\"" << d.shape << "\" size=\"" << size << "\" pos=\""
+      << V3(d.position_m[0], d.position_m[1], half_height - 0.001) << "\" rgba=\"" << Rgba(d.color)
+      << "\" contype=\"0\" conaffinity=\"0\"/>\n";
+  }
+  return x.str();
+}
+
 std::string PedestalMjcf(const Scene& s) {
   if (!s.pedestal.enabled) return "";
   const PedestalSpec& p = s.pedestal;
@@ -170,8 +187,18 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
   } else {
     x << "    <material name=\"object\" rgba=\"" << Rgba(o.color) << "\" specular=\"0.1\" shininess=\"0.2\"/>\n";
   }
-  x << "    <material name=\"background\" rgba=\"" << Rgba(s.background.color) << "\" specular=\"0\"/>\n"
-    << "  </asset>\n"
+  if (s.background.texture == "cloth") {
+    // A woven look: a fine checker of the table colour and a lighter shade, with random flecks.
+    const Rgb& c = s.background.color;
+    const Rgb light{std::min(1.0, c[0] * 1.35 + 0.02), std::min(1.0, c[1] * 1.35 + 0.02), std::min(1.0, c[2] * 1.35 + 0.02)};
+    x << "    <texture name=\"cloth\" type=\"2d\" builtin=\"checker\" width=\"256\" height=\"256\" rgb1=\""
+      << V3(c[0], c[1], c[2]) << "\" rgb2=\"" << V3(light[0], light[1], light[2]) << "\" mark=\"random\" random=\"0.08\" markrgb=\""
+      << V3(0.6 * c[0], 0.6 * c[1], 0.6 * c[2]) << "\"/>\n"
+      << "    <material name=\"background\" texture=\"cloth\" texrepeat=\"400 400\" rgba=\"1 1 1 1\" specular=\"0\"/>\n";
+  } else {
+    x << "    <material name=\"background\" rgba=\"" << Rgba(s.background.color) << "\" specular=\"0\"/>\n";
+  }
+  x << "  </asset>\n"
     << "  <include file=\"" << hand_file << "\"/>\n"
     << "  <worldbody>\n"
     << "    <light name=\"overhead\" directional=\"true\" pos=\"0 0 1\" dir=\"0 0 -1\" diffuse=\""
@@ -184,6 +211,7 @@ std::string BuildSceneMjcf(const Scene& s, const std::string& hand_file) {
     << "    <camera name=\"" << kTopCamera << "\" pos=\"" << V3(o.position_m[0], o.position_m[1], kPalmTopZ + s.camera.height_m)
     << "\" xyaxes=\"1 0 0 0 1 0\" fovy=\"" << V(s.camera.fovy_deg) << "\"/>\n"
     << "    <camera name=\"side\" pos=\"0 -0.45 0.12\" xyaxes=\"1 0 0 0 0 1\" fovy=\"30\"/>\n"
+    << DistractorsMjcf(s)
     << PedestalMjcf(s)
     << ObjectBodyMjcf(o, bottom_z)
     << "  </worldbody>\n"

@@ -175,6 +175,27 @@ void Scene::Validate(const std::string& source) const {
   need(lighting.drift_amplitude >= 0 && lighting.drift_amplitude < 0.5, "lighting.drift_amplitude", lighting.drift_amplitude, "in [0, 0.5)");
   need(lighting.drift_period_s > 0, "lighting.drift_period_s", lighting.drift_period_s, "> 0");
   need(background.change_start_s >= 0, "background.change_start_s", background.change_start_s, ">= 0");
+  if (background.texture != "plain" && background.texture != "cloth") {
+    problems.push_back("background.texture = '" + background.texture + "', expected plain or cloth");
+  }
+  if (background.distractors.size() > 16) {
+    problems.push_back("background.distractors: " + std::to_string(background.distractors.size()) + ", at most 16");
+  }
+  for (size_t i = 0; i < background.distractors.size(); ++i) {
+    const DistractorSpec& d = background.distractors[i];
+    const std::string name = "background.distractors[" + std::to_string(i) + "]";
+    if (d.shape != "box" && d.shape != "cylinder" && d.shape != "sphere") {
+      problems.push_back(name + ".shape = '" + d.shape + "', expected box, cylinder or sphere");
+    }
+    for (int c = 0; c < 3; ++c) {
+      need(d.color[c] >= 0 && d.color[c] <= 1, name + ".color[" + std::to_string(c) + "]", d.color[c], "in [0, 1]");
+      need(d.size_m[c] > 0 && d.size_m[c] <= 0.1, name + ".size_m[" + std::to_string(c) + "]", d.size_m[c], "in (0, 0.1] m");
+    }
+    for (int c = 0; c < 2; ++c) {
+      need(std::abs(d.position_m[c]) <= 0.5, name + ".position_m[" + std::to_string(c) + "]", d.position_m[c],
+           "in [-0.5, 0.5] m");
+    }
+  }
   need(background.change_duration_s > 0, "background.change_duration_s", background.change_duration_s, "> 0");
   need(sensors.encoder_counts_per_rev > 0, "sensors.encoder_counts_per_rev", sensors.encoder_counts_per_rev, "> 0");
   need(sensors.strain_gain_counts_per_Nm > 0, "sensors.strain_gain_counts_per_Nm", sensors.strain_gain_counts_per_Nm, "> 0");
@@ -224,6 +245,32 @@ void Scene::Validate(const std::string& source) const {
   std::string message = source + ": ";
   for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
   throw InputError(message);
+}
+
+void AddClutter(Scene* scene) {
+  BackgroundSpec& b = scene->background;
+  b.texture = "cloth";
+  const Rgb& own = scene->object.color;
+  // Near the object's colour: a little darker and less saturated, what a second sponge of the same
+  // kind would look like.
+  const Rgb near{0.85 * own[0] + 0.05, 0.85 * own[1] + 0.05, 0.85 * own[2] + 0.05};
+  // The frame's corners on the table, from the camera (above the object, looking down): clear of the
+  // hand, which fills the middle. Sizes scale with the view.
+  const double half_h = (0.049 + scene->camera.height_m) * std::tan(0.5 * scene->camera.fovy_deg * M_PI / 180);
+  const double half_w = half_h * scene->render.width / scene->render.height;
+  const double r = 0.09 * half_h;
+  const auto put = [&](const char* shape, Rgb color, double fx, double fy, std::array<double, 3> size) {
+    DistractorSpec d;
+    d.shape = shape;
+    d.color = color;
+    d.position_m = {scene->object.position_m[0] + fx * half_w, scene->object.position_m[1] + fy * half_h};
+    d.size_m = size;
+    b.distractors.push_back(d);
+  };
+  put("box", {0.15, 0.30, 0.80}, -0.8, 0.75, {1.3 * r, r, 0.004});
+  put("cylinder", {0.10, 0.60, 0.20}, 0.8, 0.75, {r, r, 0.004});
+  put("sphere", {0.85, 0.85, 0.85}, -0.8, -0.75, {0.9 * r, 0.9 * r, 0.9 * r});
+  put("box", near, 0.8, -0.75, {r, r, 0.004});
 }
 
 SensorSpec SensorPreset(const std::string& name, const std::string& source) {
@@ -332,6 +379,20 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     b.Read("change_start_s", s.background.change_start_s);
     b.Read("change_duration_s", s.background.change_duration_s);
     b.Read("color2", s.background.color2);
+    b.Read("texture", s.background.texture);
+    if (const json* list = b.Raw("distractors")) {
+      if (!list->is_array()) throw InputError(source + ": background.distractors must be a JSON array");
+      for (size_t i = 0; i < list->size(); ++i) {
+        FieldReader d((*list)[i], "background.distractors[" + std::to_string(i) + "]", source);
+        DistractorSpec x;
+        d.Read("shape", x.shape);
+        d.Read("color", x.color);
+        d.Read("position_m", x.position_m);
+        d.Read("size_m", x.size_m);
+        d.RejectUnknown();
+        s.background.distractors.push_back(x);
+      }
+    }
     b.RejectUnknown();
   }
   {

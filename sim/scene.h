@@ -78,8 +78,18 @@ struct LightingSpec {
   double drift_period_s = 8.0;   // period of that drift, s
 };
 
+// A thing lying on the table in view, not touched by the hand: clutter for the segmentation.
+struct DistractorSpec {
+  std::string shape = "box";                // box | cylinder | sphere
+  Rgb color{0.2, 0.3, 0.8};
+  std::array<double, 2> position_m{0.15, 0.1};  // on the table, relative to the palm centre
+  std::array<double, 3> size_m{0.02, 0.015, 0.008};  // half sizes (cylinder: radius, -, half height)
+};
+
 struct BackgroundSpec {
   Rgb color{0.08, 0.08, 0.09};   // table colour under the hand
+  std::string texture = "plain";  // plain | cloth (a woven checker of `color` with random flecks)
+  std::vector<DistractorSpec> distractors;  // other things on the table, in view
   bool change = false;           // blend to color2 during the sequence
   double change_start_s = 3.0;   // when the change starts, s
   double change_duration_s = 2.0;  // how long the blend takes, s
@@ -162,6 +172,10 @@ struct Scene {
 // Reads and validates a scene file. Unknown fields are errors (a typo must not pass silently).
 Scene LoadScene(const std::filesystem::path& path);
 Scene ParseScene(const std::string& json_text, const std::string& source);
+
+// Four distractors in the frame's corners (blue, green, white, and one of a colour near the
+// object's) and the cloth texture: `generate --clutter`.
+void AddClutter(Scene* scene);
 
 // The folder of shipped scenes: $SOFTBENCH_SCENES if set, else the source tree's scenes/.
 std::filesystem::path DefaultScenesDir();
