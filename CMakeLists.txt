@@ -47,6 +47,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 set(SOFTBENCH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(common)
+add_subdirectory(geometry)
 add_subdirectory(dataset)
 if(SOFTBENCH_BUILD_SIM)
   add_subdirectory(sim)

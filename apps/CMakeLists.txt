@@ -1,5 +1,5 @@
 set(SOFTBENCH_APP_SOURCES main.cc cmd_check.cc cmd_dataset.cc cmd_sheet.cc cmd_vision.cc cmd_learning.cc cmd_report.cc flag_checks.cc parse_errors.cc vision_options.cc stop_signal.cc)
-set(SOFTBENCH_APP_LIBS softbench::common softbench::dataset softbench::vision softbench::learning softbench::report
+set(SOFTBENCH_APP_LIBS softbench::common softbench::geometry softbench::dataset softbench::vision softbench::learning softbench::report
     CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 if(SOFTBENCH_BUILD_SIM)
   list(APPEND SOFTBENCH_APP_SOURCES cmd_scenes.cc cmd_generate.cc cmd_compare.cc cmd_regress.cc cmd_material.cc regress_suite.cc)

@@ -28,6 +28,7 @@
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/image_file.h"
+#include "geometry/mask_boundary.h"
 #include "learning/comparison.h"
 #include "learning/contour_resampling.h"
 #include "learning/model_store.h"
@@ -197,12 +198,11 @@ std::vector<int> SqueezeFrames(const std::vector<dataset::SensorSample>& sensors
 // The exact visible boundary of a frame, from its exact mask: every connected region's outer boundary
 // (pixel centres, as OpenCV traces them), not only the largest region's (truth/contours.csv). When the
 // fingers cut the object's image into pieces the tracker follows all of them, so the reference must
-// too. The pieces are joined into one polygon, each started at its pixel nearest to the previous
-// piece's end, so the joins are the shortest gaps (across a finger) and add little spurious boundary.
+// too. The pieces are joined into one polygon, largest first (geometry's RegionSize), each started at
+// its pixel nearest to the previous piece's end, so the joins are the shortest gaps (across a finger)
+// and add little spurious boundary.
 std::vector<Point2> ExactBoundary(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> pieces;
-  cv::findContours(mask > 127, pieces, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  const std::vector<geometry::PixelChain> pieces = geometry::ExternalContourChains(mask > 127);
   std::vector<Point2> boundary;
   for (const auto& piece : pieces) {
     size_t start = 0;

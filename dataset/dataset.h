@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/point.h"
+
 namespace softbench::dataset {
 
 inline constexpr const char* kFormatName = "softbench-dataset";
@@ -75,11 +77,8 @@ struct SensorSample {
   std::array<double, 3> strain_counts{};  // f1..f3, raw strain-gauge counts
 };
 
-// A pixel position.
-struct Point2 {
-  double x = 0;  // px, right
-  double y = 0;  // px, down
-};
+// A pixel position (x right, y down): geometry's point type.
+using Point2 = geometry::Point2;
 
 // A point with identity, as in truth/markers.csv and truth/grid.csv.
 struct LabeledPoint {

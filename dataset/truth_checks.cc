@@ -11,6 +11,8 @@
 
 #include "common/error.h"
 #include "dataset/dataset.h"
+#include "geometry/hausdorff.h"
+#include "geometry/mask_boundary.h"
 
 namespace softbench::dataset {
 namespace fs = std::filesystem;
@@ -40,15 +42,6 @@ cv::Mat ReadImageOfSize(const fs::path& path, int imread_flags, cv::Size expecte
 
 cv::Mat ReadMask(const fs::path& path, cv::Size expected) { return ReadImageOfSize(path, cv::IMREAD_GRAYSCALE, expected); }
 
-std::vector<cv::Point> OuterContour(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return {};
-  return *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-}
-
 cv::Point2d Centroid(const std::vector<cv::Point>& contour) {
   cv::Point2d c(0, 0);
   for (const cv::Point& p : contour) c += cv::Point2d(p);
@@ -68,39 +61,19 @@ std::vector<cv::Point> Placed(const std::vector<cv::Point>& contour, cv::Point2d
   return out;
 }
 
-// Distance of every pixel of an image of `size` to the nearest of `points` (those inside it).
-cv::Mat DistanceTo(const std::vector<cv::Point>& points, cv::Size size) {
-  cv::Mat target(size, CV_8U, cv::Scalar(255));
-  const cv::Rect inside(0, 0, size.width, size.height);
-  for (const cv::Point& p : points) if (inside.contains(p)) target.at<unsigned char>(p) = 0;
-  cv::Mat dist;
-  cv::distanceTransform(target, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  return dist;
-}
-
-// Directed Hausdorff distance (paper eq. 3) from `from` to the point set whose DistanceTo map is given.
-double DirectedHausdorff(const std::vector<cv::Point>& from, const cv::Mat& distance_to) {
-  const cv::Rect inside(0, 0, distance_to.cols, distance_to.rows);
-  double worst = 0;
-  for (const cv::Point& p : from) {
-    if (inside.contains(p)) worst = std::max(worst, double(distance_to.at<float>(p)));
-  }
-  return worst;
-}
-
 // Shape change without rigid motion: the Hausdorff distance to the rest contour once the contour's
 // centroid is moved onto the rest's and it is turned by the angle that fits best (within ±30°), so
 // that an object rolling, sliding or turning in the hand does not count as deformed. `rest_distance`
-// is the distance transform of the rest contour; the angle minimises the mean distance to it.
+// is the distance map of the rest contour's pixels; the angle minimises the mean distance to it.
 double RigidlyAlignedHausdorff(const std::vector<cv::Point>& contour, const std::vector<cv::Point>& rest,
-                               const cv::Mat& rest_distance) {
+                               const geometry::PixelDistanceMap& rest_distance) {
   if (contour.empty() || rest.empty()) return std::numeric_limits<double>::infinity();
   const cv::Point2d to = Centroid(rest);
-  const cv::Rect inside(0, 0, rest_distance.cols, rest_distance.rows);
+  const cv::Size size = rest_distance.size();
   auto misfit = [&](double deg) {
     double sum = 0;
     for (const cv::Point& p : Placed(contour, to, deg)) {
-      sum += inside.contains(p) ? rest_distance.at<float>(p) : rest_distance.cols + rest_distance.rows;
+      sum += rest_distance.Contains(p) ? rest_distance.At(p) : size.width + size.height;
     }
     return sum;
   };
@@ -112,10 +85,10 @@ double RigidlyAlignedHausdorff(const std::vector<cv::Point>& contour, const std:
       if (m < best_misfit) best_misfit = m, best = deg;
     }
   }
-  // Hausdorff distance (paper eq. 2) of the placed contour and the rest contour.
+  // Hausdorff distance (paper eq. 2) of the placed contour and the rest contour, as pixel point sets.
   const std::vector<cv::Point> placed = Placed(contour, to, best);
-  return std::max(DirectedHausdorff(placed, rest_distance),
-                  DirectedHausdorff(rest, DistanceTo(placed, rest_distance.size())));
+  return std::max(geometry::DirectedPointSetHausdorff(placed, rest_distance),
+                  geometry::DirectedPointSetHausdorff(rest, geometry::PixelDistanceMap(placed, size)));
 }
 
 std::vector<double> Ranks(const std::vector<double>& v) {
@@ -355,8 +328,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   // Images: deformation and occlusion from the silhouettes, colour and markers from frame and mask.
   const cv::Size image_size(info.width, info.height);
   const cv::Mat rest = ReadMask(paths.Silhouette(0), image_size);
-  const std::vector<cv::Point> rest_contour = OuterContour(rest);
-  const cv::Mat rest_distance = DistanceTo(rest_contour, rest.size());
+  const std::vector<cv::Point> rest_contour = geometry::LargestContourChain(rest);
+  const geometry::PixelDistanceMap rest_distance(rest_contour, rest.size());
   const cv::Rect box = cv::boundingRect(rest);
   r.rest_width_px = std::min(box.width, box.height);
   if (r.rest_width_px <= 0) throw InputError(paths.Silhouette(0).string() + ": the object is not in the first frame");
@@ -368,7 +341,7 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
     const cv::Mat silhouette = ReadMask(paths.Silhouette(i), image_size);
     const cv::Mat mask = ReadMask(paths.Mask(i), image_size);
     // Shape change: the silhouette's contour against the rest contour, rigid motion taken out.
-    const double deformation = RigidlyAlignedHausdorff(OuterContour(silhouette), rest_contour, rest_distance);
+    const double deformation = RigidlyAlignedHausdorff(geometry::LargestContourChain(silhouette), rest_contour, rest_distance);
     r.max_deformation_px = std::max(r.max_deformation_px, deformation);
     const bool open = HandOpen(state[i]);
     if (deformation > 0.05 * r.rest_width_px) squeezed = true;

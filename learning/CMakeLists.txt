@@ -14,4 +14,4 @@ softbench_library(learning
     scg_trainer.cc
     training_data.cc
   PUBLIC_LIBS Eigen3::Eigen softbench::common softbench::dataset
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS softbench::geometry nlohmann_json::nlohmann_json)

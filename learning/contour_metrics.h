@@ -12,13 +12,15 @@ namespace softbench::learning {
 double MeanPointError(const std::vector<dataset::Point2>& a, const std::vector<dataset::Point2>& b);
 
 // Mean distance from each point of `points` to the closed polygon `polygon` (its edges, not only its
-// vertices): the mean point error against an exact contour that has other vertices than the node set.
+// vertices; geometry::DistancesToPolygon): the mean point error against an exact contour that has other
+// vertices than the node set.
 // Throws InputError when either is empty.
 double MeanDistanceToPolygon(const std::vector<dataset::Point2>& points,
                              const std::vector<dataset::Point2>& polygon);
 
-// Symmetric Hausdorff distance between two point sets, H = max(h(A,B), h(B,A)) with
-// h(A,B) = max_a min_b |a − b| (Cretu et al. 2012, eqs. 2–3). Throws InputError when either is empty.
+// Symmetric Hausdorff distance between two POINT SETS (vertices only, no edges), H = max(h(A,B), h(B,A))
+// with h(A,B) = max_a min_b |a − b| (Cretu et al. 2012, eqs. 2–3): geometry::PointSetHausdorff
+// (geometry/hausdorff.h has the one implementation). Throws InputError when either is empty.
 double HausdorffDistance(const std::vector<dataset::Point2>& a, const std::vector<dataset::Point2>& b);
 
 // The mean distance and the Hausdorff distance of one predicted contour against one reference.

@@ -24,6 +24,6 @@ softbench_library(sim
     simulator.cc
     dataset_writer.cc
     sweep.cc
-  PUBLIC_LIBS softbench::common softbench::dataset mujoco::mujoco opencv_core opencv_imgproc
+  PUBLIC_LIBS softbench::common softbench::geometry softbench::dataset mujoco::mujoco opencv_core opencv_imgproc
   PRIVATE_LIBS PkgConfig::OSMESA opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_compile_definitions(softbench_sim PRIVATE SOFTBENCH_SOURCE_DIR="${SOFTBENCH_SOURCE_DIR}")

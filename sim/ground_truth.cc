@@ -52,19 +52,6 @@ cv::Mat MaskFromSegmentIds(const cv::Mat& ids, const std::vector<int>& object_id
   return mask;
 }
 
-std::vector<dataset::Point2> ExtractContour(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return {};
-  const auto largest = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  std::vector<dataset::Point2> out;
-  out.reserve(largest->size());
-  for (const cv::Point& p : *largest) out.push_back({double(p.x), double(p.y)});
-  return out;
-}
-
 namespace {
 
 // Boundary pixels of a binary mask: set pixels with at least one unset 4-neighbour.

@@ -26,10 +26,6 @@ struct PinholeCamera {
 // 255 where `segment_ids` (from OffscreenRenderer::DecodeSegmentIds) is one of `object_ids`.
 cv::Mat MaskFromSegmentIds(const cv::Mat& segment_ids, const std::vector<int>& object_ids);
 
-// The ordered outer boundary of the largest connected region of `mask` (pixel centres of its
-// boundary pixels, counter-clockwise as OpenCV traces it); empty when the mask is empty.
-std::vector<dataset::Point2> ExtractContour(const cv::Mat& mask);
-
 // Picks up to `max_markers` rim points evenly along the silhouette of the object at rest: among the
 // projected candidate material points, those within `tolerance_px` of the silhouette boundary, one
 // per angular bin about the silhouette centroid (the outermost in each bin), in angular order.

@@ -11,6 +11,7 @@
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/version.h"
+#include "geometry/mask_boundary.h"
 #include "sim/barrett_hand.h"
 #include "sim/ground_truth.h"
 #include "sim/hand_sensors.h"
@@ -424,7 +425,8 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   out->silhouette = MaskFromSegmentIds(sil_ids, skin_ids);
   const cv::Mat hand_mask = depth_m < silhouette_depth_m;
   out->mask = out->silhouette & ~hand_mask;
-  out->contour = ExtractContour(out->mask);
+  // truth/contours.csv: the largest visible region's outer boundary, by the rule measurement uses too.
+  out->contour = geometry::ToPoints(geometry::LargestContour(out->mask));
 
   // A point is hidden when a hand part (finger, knuckle or palm) drawn at its pixel or a direct
   // neighbour lies in front of it: the depth test keeps the palm around and under the object, and a

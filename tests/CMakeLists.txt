@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(geometry)
 add_subdirectory(dataset)
 if(SOFTBENCH_BUILD_SIM)
   add_subdirectory(sim)

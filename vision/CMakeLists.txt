@@ -26,11 +26,10 @@ softbench_library(vision
     node_projection.cc
     outline_match.cc
     overlay.cc
-    polygon.cc
     recording_import.cc
     track_recording.cc
     video_decoder_process.cc
-  PUBLIC_LIBS softbench::common softbench::dataset softbench::video_decode Eigen3::Eigen ${OpenCV_LIBS})
+  PUBLIC_LIBS softbench::common softbench::geometry softbench::dataset softbench::video_decode Eigen3::Eigen ${OpenCV_LIBS})
 # Videos are decoded by a program of their own, run as a child process (vision/video_decoder_process.h
 # says why). It sits beside softbench in the build tree; test programs elsewhere find it by this path.
 add_dependencies(softbench_vision softbench-video-decoder)

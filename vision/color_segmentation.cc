@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "geometry/mask_boundary.h"
 #include "vision/polygon.h"
 
 namespace softbench::vision {
@@ -344,23 +345,23 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
   int best = -1;
   if (params_.merge_regions) {
     cv::findContours(src, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, win.tl());
-    double best_area = -1;
-    for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-      const double a = cv::contourArea(contours[i]) + contours[i].size();  // counts thin regions too
-      if (a > best_area) best_area = a, best = i;
-    }
+    // The largest region by geometry's one rule (RegionSize: area + chain points, which counts thin
+    // regions too; here of the simplified chain, as traced).
+    const std::vector<int> by_size = geometry::LargestFirst(contours);
+    if (!by_size.empty()) best = by_size.front();
+    const double best_area = best >= 0 ? geometry::RegionSize(contours[best]) : -1;
     // Keep every sizeable region, each with its holes filled: a finger lying across the object splits
     // what the camera sees into parts, all of them object, each with its own boundary.
-    std::vector<std::pair<double, int>> kept;
     for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-      const double a = cv::contourArea(contours[i]) + contours[i].size();
       // Smaller regions (>= min_area_px: e.g. a strip of a shaded side face cut off by a finger)
       // are object in the mask but give no contour part (too small to hold nodes).
-      if (i == best || a >= params_.min_area_px) cv::drawContours(out->mask, contours, i, cv::Scalar(255), cv::FILLED);
-      if (i == best || (a >= params_.min_area_px && a >= kMinPartFraction * best_area)) kept.emplace_back(-a, i);
+      if (i == best || geometry::RegionSize(contours[i]) >= params_.min_area_px)
+        cv::drawContours(out->mask, contours, i, cv::Scalar(255), cv::FILLED);
     }
-    std::sort(kept.begin(), kept.end());
-    for (const auto& [a, i] : kept) parts.push_back(i);
+    for (int i : by_size) {
+      const double a = geometry::RegionSize(contours[i]);
+      if (i == best || (a >= params_.min_area_px && a >= kMinPartFraction * best_area)) parts.push_back(i);
+    }
     out->regions = static_cast<int>(parts.size());
   } else {
     cv::Mat mask_view = out->mask(win);
@@ -420,11 +421,7 @@ void ColorSegmenter::Segment(const cv::Mat& bgr, FrameSegmentation* out, Segment
     if (parts.empty()) {
       cv::Mat view = out->mask(box);
       cv::findContours(view, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, box.tl());
-      std::vector<std::pair<double, int>> all;
-      for (int i = 0; i < static_cast<int>(contours.size()); ++i)
-        all.emplace_back(-(cv::contourArea(contours[i]) + contours[i].size()), i);
-      std::sort(all.begin(), all.end());
-      for (const auto& [a, i] : all) parts.push_back(i);
+      parts = geometry::LargestFirst(contours);
     }
     std::vector<cv::Point2f> points;
     for (int part : parts) {

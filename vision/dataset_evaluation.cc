@@ -26,12 +26,6 @@ constexpr double kContourNodePx = 2.5;
 // (the node sits on the rim there, not on the edge of a finger over the object).
 constexpr double kMarkerPairPx = 2.0;
 
-Polygon ToPolygon(const std::vector<dataset::Point2>& pts) {
-  Polygon p;
-  for (const auto& q : pts) p.emplace_back(q.x, q.y);
-  return p;
-}
-
 MarkerScore ScoreOf(const MarkerErrorMeter& m, int pairs, bool displacement) {
   MarkerScore s;
   s.pairs = pairs;
@@ -131,7 +125,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   // arc-length order.
   const dataset::TrackFrame& f0 = track_frame(0);
   if (f0.status == TrackStatus::kLost) throw InputError("the track is lost on frame 0; nothing to evaluate");
-  const Polygon exact0 = ToPolygon(contours[0]);
+  const Polygon exact0 = geometry::ToPolygon(contours[0]);
   if (exact0.empty()) throw InputError(paths.Contours().string() + ": frame 0 has no exact contour");
   NodeRoles roles;
   const int known_k = given_track ? options.contour_nodes : ng.contour_node_count();
@@ -177,7 +171,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
       if (chan_vese) cv_status = chan_vese->Next(frame).status;
     }
     const cv::Mat truth = read_mask(i);
-    const Polygon exact = ToPolygon(contours[i]);
+    const Polygon exact = geometry::ToPolygon(contours[i]);
     const double diameter = Diameter(exact);
     // The exact visible boundary: every part of the exact mask the trackers would count as a part
     // (a finger across the object splits it; docs/vision.md, "Occluded and split objects").

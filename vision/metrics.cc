@@ -37,39 +37,6 @@ void PixelErrorMeter::Add(const PixelErrorCounts& c) {
 
 double PixelErrorMeter::E() const { return pixels_ > 0 ? wrong_ / pixels_ : 0; }
 
-double DirectedHausdorff(const Polygon& a, const Polygon& b, double step_px) {
-  if (a.empty() || b.empty()) throw InputError("Hausdorff distance of an empty contour");
-  double worst = 0;
-  for (const cv::Point2d& p : Densify(a, step_px)) worst = std::max(worst, ProjectOntoPolygon(p, b).distance);
-  return worst;
-}
-
-double Hausdorff(const Polygon& a, const Polygon& b, double step_px) {
-  return std::max(DirectedHausdorff(a, b, step_px), DirectedHausdorff(b, a, step_px));
-}
-
-double DirectedHausdorff(const std::vector<Polygon>& a, const std::vector<Polygon>& b, double step_px) {
-  auto empty = [](const std::vector<Polygon>& u) {
-    return std::all_of(u.begin(), u.end(), [](const Polygon& p) { return p.empty(); });
-  };
-  if (empty(a) || empty(b)) throw InputError("Hausdorff distance of an empty contour");
-  double worst = 0;
-  for (const Polygon& pa : a) {
-    if (pa.empty()) continue;
-    for (const cv::Point2d& p : Densify(pa, step_px)) {
-      double d = std::numeric_limits<double>::infinity();
-      for (const Polygon& pb : b)
-        if (!pb.empty()) d = std::min(d, ProjectOntoPolygon(p, pb).distance);
-      worst = std::max(worst, d);
-    }
-  }
-  return worst;
-}
-
-double Hausdorff(const std::vector<Polygon>& a, const std::vector<Polygon>& b, double step_px) {
-  return std::max(DirectedHausdorff(a, b, step_px), DirectedHausdorff(b, a, step_px));
-}
-
 int NearestPart(const cv::Point2d& p, const std::vector<Polygon>& parts) {
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();

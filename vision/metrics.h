@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "dataset/dataset.h"
+#include "geometry/hausdorff.h"
 #include "vision/polygon.h"
 
 namespace softbench::vision {
@@ -37,17 +38,10 @@ class PixelErrorMeter {
   long frames_ = 0;
 };
 
-// h(A, B) = max_{a in A} min_{b in B} ||a - b|| (eq. 3) between closed polygons taken as curves: A is
-// sampled every `step_px`, distances are to B's segments. Throws InputError when either is empty.
-double DirectedHausdorff(const Polygon& a, const Polygon& b, double step_px = 0.25);
-// H(A, B) = max(h(A, B), h(B, A)) (eq. 2).
-double Hausdorff(const Polygon& a, const Polygon& b, double step_px = 0.25);
-
-// The same between unions of closed polygons (an object seen in several parts): h(A, B) is the
-// largest distance from a point of any polygon of A to the nearest polygon of B. Throws InputError
-// when either union holds no vertex.
-double DirectedHausdorff(const std::vector<Polygon>& a, const std::vector<Polygon>& b, double step_px = 0.25);
-double Hausdorff(const std::vector<Polygon>& a, const std::vector<Polygon>& b, double step_px = 0.25);
+// The Hausdorff distance between contours (eqs. 2-3) is geometry's: closed polygons and unions of
+// them taken as curves, A sampled every step_px (geometry/hausdorff.h).
+using geometry::DirectedHausdorff;
+using geometry::Hausdorff;
 
 // Index of the polygon of `parts` nearest to p (-1 when parts is empty).
 int NearestPart(const cv::Point2d& p, const std::vector<Polygon>& parts);

@@ -1,13 +1,25 @@
-#include "vision/polygon.h"
+#include "geometry/polygon.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 #include "common/error.h"
 
-namespace softbench::vision {
+namespace softbench::geometry {
+
+std::vector<Point2> ToPoints(const Polygon& polygon) {
+  std::vector<Point2> out;
+  out.reserve(polygon.size());
+  for (const cv::Point2d& p : polygon) out.push_back({p.x, p.y});
+  return out;
+}
+
+Polygon ToPolygon(const std::vector<Point2>& points) {
+  Polygon out;
+  out.reserve(points.size());
+  for (const Point2& p : points) out.emplace_back(p.x, p.y);
+  return out;
+}
 
 PolygonProjection ProjectOntoPolygon(const cv::Point2d& p, const Polygon& polygon) {
   if (polygon.empty()) throw InputError("projection onto an empty polygon");
@@ -16,6 +28,7 @@ PolygonProjection ProjectOntoPolygon(const cv::Point2d& p, const Polygon& polygo
   double arc = 0;
   const size_t n = polygon.size();
   for (size_t i = 0; i < n; ++i) {
+    // Foot of p on the segment [a, b], clamped to its ends.
     const cv::Point2d& a = polygon[i];
     const cv::Point2d& b = polygon[(i + 1) % n];
     const cv::Point2d ab = b - a;
@@ -25,6 +38,7 @@ PolygonProjection ProjectOntoPolygon(const cv::Point2d& p, const Polygon& polygo
     const cv::Point2d q = a + t * ab;
     const double d = std::hypot(p.x - q.x, p.y - q.y);
     const double len = std::sqrt(len2);
+    // Strictly nearer only: the earliest edge wins a tie.
     if (d < best.distance) {
       best.distance = d;
       best.point = q;
@@ -33,6 +47,10 @@ PolygonProjection ProjectOntoPolygon(const cv::Point2d& p, const Polygon& polygo
     arc += len;
   }
   return best;
+}
+
+double DistanceToPolygon(const cv::Point2d& p, const Polygon& polygon) {
+  return ProjectOntoPolygon(p, polygon).distance;
 }
 
 double Perimeter(const Polygon& polygon) {
@@ -57,37 +75,4 @@ Polygon Densify(const Polygon& polygon, double step) {
   return out;
 }
 
-Polygon LargestContour(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  int best = -1;
-  double best_area = -1;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
-    const double a = cv::contourArea(contours[i]) + contours[i].size();
-    if (a > best_area) best_area = a, best = i;
-  }
-  Polygon out;
-  if (best >= 0)
-    for (const cv::Point& p : contours[best]) out.emplace_back(p.x, p.y);
-  return out;
-}
-
-std::vector<Polygon> ExternalContours(const cv::Mat& mask, double min_size_px, double min_fraction) {
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  std::vector<std::pair<double, int>> by_size;
-  for (int i = 0; i < static_cast<int>(contours.size()); ++i)
-    by_size.emplace_back(-(cv::contourArea(contours[i]) + contours[i].size()), i);
-  std::sort(by_size.begin(), by_size.end());
-  std::vector<Polygon> out;
-  for (size_t k = 0; k < by_size.size(); ++k) {
-    const double size = -by_size[k].first;
-    if (k > 0 && (size < min_size_px || size < min_fraction * -by_size[0].first)) continue;
-    Polygon p;
-    for (const cv::Point& q : contours[by_size[k].second]) p.emplace_back(q.x, q.y);
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
-}  // namespace softbench::vision
+}  // namespace softbench::geometry
