@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "geometry/hausdorff.h"
+
 namespace softbench::vision {
 
 double ClosedChainLength(const PointMatrix& points, int begin, int end) {
@@ -27,21 +29,24 @@ OutlineMatcher::OutlineMatcher(const PointMatrix& points, int begin, int end, in
     chain.emplace_back(static_cast<int>(std::lround(points(i, 0))), static_cast<int>(std::lround(points(i, 1))));
   }
   length_px_ = ClosedChainLength(points, begin, end);
-  // Outline pixels 0, the rest 255: the distance transform gives each pixel's distance to the outline.
-  cv::Mat outline(size, CV_8U, cv::Scalar(255));
-  cv::polylines(outline, std::vector<std::vector<cv::Point>>{chain}, true, cv::Scalar(0));
-  cv::distanceTransform(outline, distance_, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // The outline drawn as pixels; the distance map gives each pixel's distance to the nearest of them.
+  cv::Mat outline(size, CV_8U, cv::Scalar(0));
+  cv::polylines(outline, std::vector<std::vector<cv::Point>>{chain}, true, cv::Scalar(255));
+  std::vector<cv::Point> outline_pixels;
+  cv::findNonZero(outline, outline_pixels);
+  distance_ = geometry::PixelDistanceMap(outline_pixels, size);
 }
 
 double OutlineMatcher::Distance(const PointMatrix& points, int begin, int end) const {
   if (empty()) return std::numeric_limits<double>::infinity();
-  double worst = 0;
+  std::vector<cv::Point> chain;
+  chain.reserve(end - begin);
   for (int i = begin; i < end; ++i) {
-    const int x = static_cast<int>(std::lround(points(i, 0))), y = static_cast<int>(std::lround(points(i, 1)));
-    if (x < 0 || y < 0 || x >= distance_.cols || y >= distance_.rows) return std::numeric_limits<double>::infinity();
-    worst = std::max(worst, static_cast<double>(distance_.at<float>(y, x)));
+    chain.emplace_back(static_cast<int>(std::lround(points(i, 0))), static_cast<int>(std::lround(points(i, 1))));
+    if (!distance_->Contains(chain.back())) return std::numeric_limits<double>::infinity();
   }
-  return worst;
+  // Directed Hausdorff distance (eq. 3) from the chain's pixels to the outline's.
+  return geometry::DirectedPointSetHausdorff(chain, *distance_);
 }
 
 bool OutlineMatcher::Matches(const PointMatrix& points, int begin, int end, int area_px, double tolerance_px) const {

@@ -5,7 +5,11 @@
 // outline is the first frame's again, the first frame's nodes are the right ones. (This is the
 // template-update rule of Matthews, Ishikawa and Baker, "The template update problem", PAMI 2004:
 // follow the current frame, but fall back on the first template wherever it still fits.)
+#include <optional>
+
 #include <opencv2/core.hpp>
+
+#include "geometry/hausdorff.h"
 
 #include "vision/growing_neural_gas.h"  // PointMatrix
 
@@ -21,9 +25,10 @@ class OutlineMatcher {
   // `size`), enclosing `area_px` object pixels.
   OutlineMatcher(const PointMatrix& points, int begin, int end, int area_px, cv::Size size);
 
-  bool empty() const { return distance_.empty(); }
+  bool empty() const { return !distance_.has_value(); }
   // Largest distance (px, to within the pixel grid's 0.5 px) from a point of the chain (rows begin ..
-  // end - 1) to the reference outline; infinity for a point outside the image.
+  // end - 1) to the reference outline: the directed Hausdorff distance (eq. 3) between their pixels,
+  // geometry::DirectedPointSetHausdorff; infinity for a point outside the image.
   double Distance(const PointMatrix& points, int begin, int end) const;
   // The chain lies within tolerance_px of the reference outline everywhere and its area differs from
   // the reference's by at most the band that allows (tolerance_px x the reference's length): the same
@@ -31,7 +36,7 @@ class OutlineMatcher {
   bool Matches(const PointMatrix& points, int begin, int end, int area_px, double tolerance_px) const;
 
  private:
-  cv::Mat distance_;  // CV_32F: each pixel's distance to the reference outline
+  std::optional<geometry::PixelDistanceMap> distance_;  // each pixel's distance to the reference outline
   int area_px_ = 0;
   double length_px_ = 0;
 };
