@@ -341,7 +341,8 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
     const cv::Mat silhouette = ReadMask(paths.Silhouette(i), image_size);
     const cv::Mat mask = ReadMask(paths.Mask(i), image_size);
     // Shape change: the silhouette's contour against the rest contour, rigid motion taken out.
-    const double deformation = RigidlyAlignedHausdorff(geometry::LargestContourChain(silhouette), rest_contour, rest_distance);
+    const double deformation =
+        RigidlyAlignedHausdorff(geometry::LargestContourChain(silhouette), rest_contour, rest_distance);
     r.max_deformation_px = std::max(r.max_deformation_px, deformation);
     const bool open = HandOpen(state[i]);
     if (deformation > 0.05 * r.rest_width_px) squeezed = true;

@@ -50,7 +50,9 @@ class PixelDistanceMap {
  public:
   PixelDistanceMap(const std::vector<cv::Point>& points, cv::Size size);
   cv::Size size() const { return distance_.size(); }
-  bool Contains(const cv::Point& p) const { return p.x >= 0 && p.y >= 0 && p.x < distance_.cols && p.y < distance_.rows; }
+  bool Contains(const cv::Point& p) const {
+    return p.x >= 0 && p.y >= 0 && p.x < distance_.cols && p.y < distance_.rows;
+  }
   // Distance from pixel `p` (Contains(p)) to the nearest point, px.
   float At(const cv::Point& p) const { return distance_.at<float>(p); }
 
