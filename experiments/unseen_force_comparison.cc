@@ -15,6 +15,7 @@
 #include "common/error.h"
 #include "common/json_number.h"
 #include "common/output_guard.h"
+#include "geometry/mask_boundary.h"
 #include "learning/contour_resampling.h"
 #include "learning/model_store.h"
 #include "sim/dataset_writer.h"
@@ -192,9 +193,7 @@ NodePairing PairByNearest(const learning::SampleSet& trained, const dataset::Tra
 }
 
 std::vector<Point2> ExactBoundary(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> pieces;
-  cv::findContours(mask > 127, pieces, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  std::sort(pieces.begin(), pieces.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  const std::vector<geometry::PixelChain> pieces = geometry::ExternalContourChains(mask > 127);
   std::vector<Point2> boundary;
   for (const auto& piece : pieces) {
     size_t start = 0;

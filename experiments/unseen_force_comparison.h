@@ -146,7 +146,7 @@ NodePairing PairByNearest(const learning::SampleSet& trained, const dataset::Tra
                           int first_track = 0);
 
 // The exact visible boundary of a frame from its exact mask: every connected region's outer
-// boundary (pixel centres), largest first, joined into one polygon, each piece started at its pixel
+// boundary (pixel centres), largest first (geometry's RegionSize), joined into one polygon, each piece started at its pixel
 // nearest the previous piece's end. When the fingers cut the object's image into pieces the tracker
 // follows all of them, so the reference must too.
 std::vector<dataset::Point2> ExactBoundary(const cv::Mat& mask);
