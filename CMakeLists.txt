@@ -17,6 +17,7 @@ option(SOFTBENCH_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang on
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SoftbenchHelpers)
+include(SoftbenchLayering)
 
 if(SOFTBENCH_SANITIZE)
   # Undefined behaviour stops the program (a test fails) instead of printing and going on.
@@ -72,3 +73,6 @@ if(SOFTBENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Last, once every target exists: no library links a layer above it (cmake/SoftbenchLayering.cmake).
+softbench_check_layering()
