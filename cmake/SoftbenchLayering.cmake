@@ -1,6 +1,6 @@
 # The layering, enforced on the link graph (docs/architecture.md, "Layers"):
 #
-#   common -> dataset -> sim | vision | learning -> report, apps
+#   common -> dataset -> sim | vision | learning -> experiments, report -> apps
 #
 # softbench_check_layering() walks LINK_LIBRARIES and INTERFACE_LINK_LIBRARIES of each guarded
 # library recursively (through aliases, $<LINK_ONLY:...> and imported targets) and stops the
@@ -100,6 +100,11 @@ function(softbench_check_layering)
     _softbench_layering_walk(${lib} "${sim_or_mujoco}"
       "dataset/, vision/ and learning/ (and video_decode) never link softbench_sim or MuJoCo")
   endforeach()
+  # Nor does any of them link the layers that combine them (experiments/, report/).
+  foreach(lib softbench_dataset softbench_video_decode softbench_vision softbench_learning)
+    _softbench_layering_walk(${lib} "(^|[^a-z])softbench(_|::)(experiments|report)($|[^a-z_])"
+      "dataset/, vision/ and learning/ never link a layer above them (experiments/, report/)")
+  endforeach()
   # vision and learning are siblings: neither links the other.
   _softbench_layering_walk(softbench_vision "(^|[^a-z])softbench(_|::)learning($|[^a-z_])"
     "vision/ never links learning/ (vision and learning are siblings)")
@@ -109,7 +114,7 @@ function(softbench_check_layering)
   _softbench_layering_walk(softbench_dataset "(^|[^a-z])softbench(_|::)(vision|video_decode|learning)($|[^a-z_])"
     "dataset/ never links sim/, vision/ or learning/")
   # common is the floor: it links no other softbench library.
-  _softbench_layering_walk(softbench_common "(^|[^a-z])softbench(_|::)(dataset|sim|vision|video_decode|learning|report)($|[^a-z_])|mujoco"
+  _softbench_layering_walk(softbench_common "(^|[^a-z])softbench(_|::)(dataset|sim|vision|video_decode|learning|experiments|report)($|[^a-z_])|mujoco"
     "common/ is the bottom layer: it links no other softbench library")
   if(_softbench_layering_errors)
     list(JOIN _softbench_layering_errors "\n" text)

@@ -22,6 +22,8 @@ expected=(
   'softbench_video_decode -> mujoco::mujoco'
   'softbench_common -> softbench::dataset'
   'rule: common/ is the bottom layer'
+  'softbench_learning -> softbench::experiments'
+  'rule: dataset/, vision/ and learning/ never link a layer above them'
 )
 for e in "${expected[@]}"; do
   if ! grep -qF -- "$e" <<< "$out"; then

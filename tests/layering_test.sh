@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The layering, enforced on #include lines (docs/architecture.md, "Layers"):
 #
-#   common -> dataset -> sim | vision | learning -> report, apps
+#   common -> dataset -> sim | vision | learning -> experiments, report -> apps
 #
 # Usage: tests/layering_test.sh SOURCE_DIR   (ctest `layering_includes`, label unit)
 #        tests/layering_test.sh --self-test  (ctest `layering_includes_self_test`: plants one
@@ -36,7 +36,7 @@ scan() {
       layer = file; sub(/\/.*/, "", layer)
       mujoco = (top == "mujoco" || path ~ /(^|\/)mujoco\.h$/)
       rule = ""
-      if (layer == "common" && (top ~ /^(dataset|sim|vision|learning|report|apps)$/ || mujoco))
+      if (layer == "common" && (top ~ /^(dataset|sim|vision|learning|experiments|report|apps)$/ || mujoco))
         rule = "common/ is the bottom layer: it includes no other softbench folder"
       else if (layer != "common" && (top == "sim" || mujoco))
         rule = layer "/ never includes sim/ or MuJoCo headers (it builds and runs without the simulator)"
@@ -46,7 +46,7 @@ scan() {
         rule = "learning/ never includes vision/ (vision and learning are siblings)"
       else if (layer == "dataset" && top ~ /^(vision|learning)$/)
         rule = "dataset/ never includes sim/, vision/ or learning/ (it is the contract under them)"
-      else if (top ~ /^(report|apps)$/)
+      else if (top ~ /^(experiments|report|apps)$/)
         rule = layer "/ never includes " top "/ (a layer above it)"
       if (rule != "") {
         printf "layering: %s:%s: #include %s: %s\n", file, line, substr(text, RSTART, RLENGTH), rule
@@ -73,6 +73,7 @@ self_test() (
   printf '#include "vision/metrics.h"\n#include "learning/mlp.h"\n' > "$tmp/dataset/f.h"
   printf '#include "dataset/dataset.h"\n' > "$tmp/common/g.h"
   printf '#include "apps/commands.h"\n' > "$tmp/vision/h.cc"
+  printf '#include "experiments/regress_run.h"\n' > "$tmp/learning/i.cc"
   if out=$(scan "$tmp"); then
     echo "self-test: the scan passed a tree with violations" >&2
     return 1
@@ -87,6 +88,7 @@ self_test() (
     'dataset/f.h:2: #include "learning/mlp.h": dataset/ never includes sim/, vision/ or learning/'
     'common/g.h:1: #include "dataset/dataset.h": common/ is the bottom layer'
     'vision/h.cc:1: #include "apps/commands.h": vision/ never includes apps/'
+    'learning/i.cc:1: #include "experiments/regress_run.h": learning/ never includes experiments/'
   )
   local e
   for e in "${expected[@]}"; do

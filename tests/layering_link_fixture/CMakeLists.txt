@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.20)
 project(layering_link_fixture LANGUAGES NONE)
 include(${SOFTBENCH_SOURCE_DIR}/cmake/SoftbenchLayering.cmake)
 
-foreach(name common dataset sim video_decode vision learning report helper)
+foreach(name common dataset sim video_decode vision learning experiments report helper)
   add_library(softbench_${name} INTERFACE)
   add_library(softbench::${name} ALIAS softbench_${name})
 endforeach()
@@ -23,5 +23,7 @@ target_link_libraries(softbench_learning INTERFACE /usr/lib/x86_64-linux-gnu/lib
 target_link_libraries(softbench_dataset INTERFACE $<$<BOOL:ON>:softbench::learning>)
 target_link_libraries(softbench_video_decode INTERFACE mujoco::mujoco)
 target_link_libraries(softbench_common INTERFACE softbench::dataset)
+# learning links a layer above it.
+target_link_libraries(softbench_learning INTERFACE softbench::experiments)
 
 softbench_check_layering()
