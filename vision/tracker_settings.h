@@ -1,6 +1,6 @@
 #pragma once
 // The tracker settings `track`, `eval` and `regress` share, as a user gives them (the flags of
-// apps/vision_options.h, or a suite file's "tracker" object, apps/regress_suite.h), and how they
+// apps/vision_options.h, or a suite file's "tracker" object, experiments/regress_suite.h), and how they
 // become ContourTrackerParams.
 #include <cstdint>
 #include <filesystem>
