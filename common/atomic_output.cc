@@ -24,6 +24,25 @@ fs::path TemporarySibling(const fs::path& p) {
                         std::to_string(static_cast<long>(getpid())));
 }
 
+// True for a name TemporarySibling makes: ".NAME.tmp-PID".
+bool IsTemporarySiblingName(const std::string& name) {
+  const size_t at = name.rfind(".tmp-");
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2 || at + 5 == name.size()) return false;
+  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
+// Removes, below `dir`, the temporary files of writers that were killed before their rename (a
+// checkpoint written at the moment of a SIGKILL): a resumed run would otherwise commit them.
+void RemoveTemporarySiblings(const fs::path& dir) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (IsTemporarySiblingName(it->path().filename().string())) stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
 }  // namespace
 
 fs::path AtomicOutputDir::ResumableStaging(const fs::path& final_dir) {
@@ -80,6 +99,8 @@ AtomicOutputDir::AtomicOutputDir(fs::path final_dir, bool force, StagingMode mod
     throw InputError("output folder " + final_dir_.string() + ": another process is writing it (" +
                      staging_.string() + " is locked)");
   }
+  // The lock is ours, so no live writer is in there: what a killed one left half-written goes.
+  if (found_existing_) RemoveTemporarySiblings(staging_);
 }
 
 AtomicOutputDir::~AtomicOutputDir() {

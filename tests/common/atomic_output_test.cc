@@ -88,6 +88,27 @@ TEST_F(AtomicOutputTest, WriteFileAtomicallyReplacesContents) {
   EXPECT_THROW(ReadFile(root_ / "missing.txt"), InputError);
 }
 
+// A writer killed between writing its temporary file and renaming it (a checkpoint at the moment of
+// a SIGKILL) leaves ".NAME.tmp-PID" in the staging folder; the resumed run must not commit it.
+TEST_F(AtomicOutputTest, ResumingRemovesTemporariesOfAKilledWriterAndKeepsTheRest) {
+  const fs::path out = root_ / "ds";
+  const fs::path staging = AtomicOutputDir::ResumableStaging(out);
+  fs::create_directories(staging / "frames");
+  for (const fs::path& f : {staging / ".resume.json.tmp-7372", staging / "frames" / ".000003.png.tmp-12",
+                            staging / "resume.json", staging / "frames" / "000002.png", staging / ".hidden",
+                            staging / "notes.tmp-5", staging / ".odd.tmp-x"}) {
+    std::ofstream(f) << "x";
+  }
+  AtomicOutputDir dir(out, false, StagingMode::kResumable);
+  ASSERT_TRUE(dir.found_existing());
+  EXPECT_FALSE(fs::exists(staging / ".resume.json.tmp-7372"));
+  EXPECT_FALSE(fs::exists(staging / "frames" / ".000003.png.tmp-12"));
+  for (const fs::path& kept : {staging / "resume.json", staging / "frames" / "000002.png", staging / ".hidden",
+                               staging / "notes.tmp-5", staging / ".odd.tmp-x"}) {
+    EXPECT_TRUE(fs::exists(kept)) << kept;
+  }
+}
+
 TEST_F(AtomicOutputTest, ResumableStagingIsKeptOnRequestAndFoundAgain) {
   const fs::path out = root_ / "ds";
   const fs::path staging = AtomicOutputDir::ResumableStaging(out);
