@@ -23,6 +23,21 @@ std::string LevelName(const std::string& axis, double level) {
 
 }  // namespace
 
+// The scene of one level: the base scene at the sweep's size and length, its camera model the base
+// preset with the axis set to `level`. Throws InputError naming the level when it is out of range.
+sim::Scene LevelScene(const sim::Scene& base, const StressOptions& o, double level) {
+  sim::Scene scene = base;
+  scene.render.frames = o.frames;
+  scene.render.width = o.width;
+  scene.render.height = o.height;
+  scene.camera_model = sim::CameraModelPreset(o.base_camera, "--camera-model");
+  SetStressAxis(o.axis, level, &scene.camera_model);
+  char where[96];
+  std::snprintf(where, sizeof where, " at %s level %g", o.axis.c_str(), level);
+  scene.Validate("scene " + scene.name + where);
+  return scene;
+}
+
 void SetStressAxis(const std::string& axis, double level, sim::CameraModelSpec* camera) {
   if (axis == "noise") {
     camera->read_noise = level;
@@ -51,15 +66,8 @@ void ValidateStressOptions(const StressOptions& o) {
     }
   }
   // Each level's scene must be valid: the scene file, the size, the length, the level's range.
-  sim::Scene scene = sim::LoadScene(sim::ResolveScene(o.scene, o.scenes_dir));
-  scene.render.frames = o.frames;
-  scene.render.width = o.width;
-  scene.render.height = o.height;
-  scene.camera_model = sim::CameraModelPreset(o.base_camera, "--camera-model");
-  for (double l : o.levels) {
-    SetStressAxis(o.axis, l, &scene.camera_model);
-    scene.Validate("scene " + scene.name + " at " + o.axis + " level " + LevelName(o.axis, l).substr(o.axis.size() + 1));
-  }
+  const sim::Scene base = sim::LoadScene(sim::ResolveScene(o.scene, o.scenes_dir));
+  for (double l : o.levels) LevelScene(base, o, l);
 }
 
 StressResult RunStress(const StressOptions& o, const fs::path& folder) {
@@ -75,13 +83,7 @@ StressResult RunStress(const StressOptions& o, const fs::path& folder) {
   result.seed = o.seed;
   for (size_t i = 0; i < o.levels.size(); ++i) {
     const double level = o.levels[i];
-    sim::Scene scene = base;
-    scene.render.frames = o.frames;
-    scene.render.width = o.width;
-    scene.render.height = o.height;
-    scene.camera_model = sim::CameraModelPreset(o.base_camera, "--camera-model");
-    SetStressAxis(o.axis, level, &scene.camera_model);
-    scene.Validate("scene " + scene.name);
+    const sim::Scene scene = LevelScene(base, o, level);
     StressLevel l;
     l.level = level;
     l.dataset = LevelName(o.axis, level);
@@ -91,7 +93,8 @@ StressResult RunStress(const StressOptions& o, const fs::path& folder) {
     generate.progress = o.progress;
     const sim::GenerateSummary made = sim::GenerateDataset(scene, generate);
     vision::EvaluationOptions eval;
-    eval.params = vision::MakeParams(vision::TrackerSettings{}, dataset::ReadInfo(dataset::DatasetPaths{generate.out_dir}.Info()));
+    const dataset::DatasetInfo info = dataset::ReadInfo(dataset::DatasetPaths{generate.out_dir}.Info());
+    eval.params = vision::MakeParams(vision::TrackerSettings{}, info);
     eval.chan_vese = o.chan_vese;
     eval.progress = o.progress;
     const vision::DatasetEvaluation ev = vision::EvaluateDataset(generate.out_dir, eval);

@@ -63,6 +63,10 @@ struct StressResult {
   std::vector<StressLevel> levels;
 };
 
+// The scene of one level: `base` at the sweep's size and length, its camera model the base preset
+// with the axis set to `level`. Throws InputError naming the level when that scene is invalid.
+sim::Scene LevelScene(const sim::Scene& base, const StressOptions& options, double level);
+
 // Checks the options (scene, axis, levels, size) and throws InputError listing what is wrong.
 void ValidateStressOptions(const StressOptions& options);
 
