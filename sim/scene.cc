@@ -288,6 +288,53 @@ SensorSpec SensorPreset(const std::string& name, const std::string& source) {
   return s;
 }
 
+namespace {
+
+// The scene file's "camera_model" section: a preset, then fields overriding it.
+CameraModelSpec ReadCameraModel(FieldReader k, const std::string& source) {
+  CameraModelSpec c;
+  k.Read("preset", c.preset);
+  c = CameraModelPreset(c.preset, source);
+  k.Read("read_noise", c.read_noise);
+  k.Read("shot_noise", c.shot_noise);
+  k.Read("blur_px", c.blur_px);
+  k.Read("vignetting", c.vignetting);
+  k.Read("exposure_drift", c.exposure_drift);
+  k.Read("white_balance_drift", c.white_balance_drift);
+  k.Read("drift_period_s", c.drift_period_s);
+  k.Read("jpeg_quality", c.jpeg_quality);
+  k.RejectUnknown();
+  return c;
+}
+
+// The scene file's "background" section, with its distractors.
+BackgroundSpec ReadBackground(FieldReader b, const std::string& source) {
+  BackgroundSpec g;
+  b.Read("color", g.color);
+  b.Read("change", g.change);
+  b.Read("change_start_s", g.change_start_s);
+  b.Read("change_duration_s", g.change_duration_s);
+  b.Read("color2", g.color2);
+  b.Read("texture", g.texture);
+  if (const json* list = b.Raw("distractors")) {
+    if (!list->is_array()) throw InputError(source + ": background.distractors must be a JSON array");
+    for (size_t i = 0; i < list->size(); ++i) {
+      FieldReader d((*list)[i], "background.distractors[" + std::to_string(i) + "]", source);
+      DistractorSpec x;
+      d.Read("shape", x.shape);
+      d.Read("color", x.color);
+      d.Read("position_m", x.position_m);
+      d.Read("size_m", x.size_m);
+      d.RejectUnknown();
+      g.distractors.push_back(x);
+    }
+  }
+  b.RejectUnknown();
+  return g;
+}
+
+}  // namespace
+
 Scene ParseScene(const std::string& text, const std::string& source) {
   json j;
   try {
@@ -351,20 +398,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     c.Read("fovy_deg", s.camera.fovy_deg);
     c.RejectUnknown();
   }
-  if (root.Raw("camera_model")) {
-    FieldReader k = root.Child("camera_model");
-    k.Read("preset", s.camera_model.preset);
-    s.camera_model = CameraModelPreset(s.camera_model.preset, source);
-    k.Read("read_noise", s.camera_model.read_noise);
-    k.Read("shot_noise", s.camera_model.shot_noise);
-    k.Read("blur_px", s.camera_model.blur_px);
-    k.Read("vignetting", s.camera_model.vignetting);
-    k.Read("exposure_drift", s.camera_model.exposure_drift);
-    k.Read("white_balance_drift", s.camera_model.white_balance_drift);
-    k.Read("drift_period_s", s.camera_model.drift_period_s);
-    k.Read("jpeg_quality", s.camera_model.jpeg_quality);
-    k.RejectUnknown();
-  }
+  if (root.Raw("camera_model")) s.camera_model = ReadCameraModel(root.Child("camera_model"), source);
   {
     FieldReader l = root.Child("lighting");
     l.Read("intensity", s.lighting.intensity);
@@ -372,29 +406,7 @@ Scene ParseScene(const std::string& text, const std::string& source) {
     l.Read("drift_period_s", s.lighting.drift_period_s);
     l.RejectUnknown();
   }
-  {
-    FieldReader b = root.Child("background");
-    b.Read("color", s.background.color);
-    b.Read("change", s.background.change);
-    b.Read("change_start_s", s.background.change_start_s);
-    b.Read("change_duration_s", s.background.change_duration_s);
-    b.Read("color2", s.background.color2);
-    b.Read("texture", s.background.texture);
-    if (const json* list = b.Raw("distractors")) {
-      if (!list->is_array()) throw InputError(source + ": background.distractors must be a JSON array");
-      for (size_t i = 0; i < list->size(); ++i) {
-        FieldReader d((*list)[i], "background.distractors[" + std::to_string(i) + "]", source);
-        DistractorSpec x;
-        d.Read("shape", x.shape);
-        d.Read("color", x.color);
-        d.Read("position_m", x.position_m);
-        d.Read("size_m", x.size_m);
-        d.RejectUnknown();
-        s.background.distractors.push_back(x);
-      }
-    }
-    b.RejectUnknown();
-  }
+  s.background = ReadBackground(root.Child("background"), source);
   {
     FieldReader n = root.Child("sensors");
     n.Read("preset", s.sensors.preset);
