@@ -216,8 +216,7 @@ void DrawPrediction(const PredictFlags& flags, const dataset::DatasetInfo& info,
                   e.hausdorff_px);
     }
   }
-  const int scale = std::max(1, std::min(4, 640 / std::max(1, info.width)));
-  dataset::WriteImageFile(flags.picture, report::DrawOverlay(frame, layers, scale));
+  dataset::WriteImageFile(flags.picture, report::DrawOverlay(frame, layers, report::OverlayScale(info.width)));
   std::printf("picture: %s\n", flags.picture.c_str());
 }
 

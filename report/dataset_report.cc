@@ -161,8 +161,7 @@ cv::Mat DeepestSqueezeOverlay(const ReportInputs& in) {
         s.strain_counts[2];
     layers.predicted_contour = in.model->PredictContour(raw);
   }
-  const int scale = std::max(1, std::min(4, 640 / std::max(1, in.info.width)));
-  return DrawOverlay(in.deepest_frame, layers, scale);
+  return DrawOverlay(in.deepest_frame, layers, OverlayScale(in.info.width));
 }
 
 std::string OverlayCaption(const ReportInputs& in) {

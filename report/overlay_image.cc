@@ -1,5 +1,6 @@
 #include "report/overlay_image.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -22,6 +23,8 @@ void DrawPolygon(cv::Mat& image, const std::vector<dataset::Point2>& points, int
 }
 
 }  // namespace
+
+int OverlayScale(int width) { return std::max(1, std::min(4, 640 / std::max(1, width))); }
 
 cv::Mat DrawOverlay(const cv::Mat& frame, const OverlayLayers& layers, int scale) {
   cv::Mat image;

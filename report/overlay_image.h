@@ -18,6 +18,10 @@ struct OverlayLayers {
   std::string label;                               // top-left text, e.g. "frame 123"
 };
 
+// How many times a frame `width` px wide is drawn larger: to about 640 px, 1 to 4 times (small frames
+// are hard to read).
+int OverlayScale(int width);
+
 // The frame (BGR) scaled up `scale` times (small frames are hard to read) with the layers drawn.
 cv::Mat DrawOverlay(const cv::Mat& frame, const OverlayLayers& layers, int scale);
 
