@@ -38,6 +38,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(fmt 9 REQUIRED)  # formatting of messages (common/json_fields.cc)
 find_package(TBB REQUIRED)  # concurrent_bounded_queue (common/background_consumer.h)
 find_package(Threads REQUIRED)
 # Video input decodes with FFmpeg's libraries directly (vision/video_decoder.h says why).

@@ -18,7 +18,11 @@ nlohmann::json ParseJson(const std::string& text, const std::string& source) {
     }
     return true;
   };
-  return nlohmann::json::parse(text, bounded);
+  try {
+    return nlohmann::json::parse(text, bounded);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
+    throw InputError(source + ": not valid JSON (" + e.what() + ")");
+  }
 }
 
 std::string JsonForMessage(const nlohmann::json& value, size_t max_chars) {

@@ -14,8 +14,9 @@ namespace softbench {
 inline constexpr int kMaxJsonDepth = 64;  // softbench's own files nest at most 5 deep
 
 // Parses `text`. Throws InputError "SOURCE: JSON nested deeper than 64 levels" or "SOURCE: larger
-// than 64 MiB ..." before the value is built; a syntax error or a number too large for a double
-// propagates as nlohmann::json::exception, which each reader words for its file kind.
+// than 64 MiB ..." before the value is built, and "SOURCE: not valid JSON (DETAIL)" for a syntax error
+// (a truncated file) or a number too large for a double. Fields are read with JsonFields
+// (common/json_fields.h).
 nlohmann::json ParseJson(const std::string& text, const std::string& source);
 
 // A JSON value for an error message: compact, at most `max_chars` characters ("..." when cut).

@@ -11,7 +11,7 @@
 #include "common/atomic_output.h"
 #include "common/csv.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
 
 namespace softbench::dataset {
 namespace fs = std::filesystem;
@@ -56,50 +56,6 @@ void DatasetInfo::Validate(const std::string& source) const {
 }
 
 namespace {
-
-template <typename T>
-T Field(const json& j, const char* key, const std::string& source) {
-  if (!j.contains(key)) throw InputError(source + ": missing field '" + key + "'");
-  const json& v = j.at(key);
-  const auto wrong = [&](const std::string& expected) {
-    return InputError(source + ": field '" + std::string(key) + "' = " + JsonForMessage(v) + ", expected " + expected);
-  };
-  // Integers are read exactly: a fraction or a value out of range is an error, never a cast.
-  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-    if (!v.is_number_integer()) throw wrong("an integer");
-    if (v.is_number_unsigned() ? v.get<uint64_t>() > uint64_t(std::numeric_limits<T>::max())
-                               : (v.get<int64_t>() < int64_t(std::numeric_limits<T>::min()) ||
-                                  (std::is_signed_v<T> && v.get<int64_t>() > int64_t(std::numeric_limits<T>::max())))) {
-      throw wrong("an integer in " + std::to_string(std::numeric_limits<T>::min()) + ".." +
-                  std::to_string(std::numeric_limits<T>::max()));
-    }
-    return v.get<T>();
-  } else if constexpr (std::is_same_v<T, double>) {
-    if (!v.is_number()) throw wrong("a number");
-    return v.get<double>();
-  } else {
-    try {
-      return v.get<T>();
-    } catch (const json::exception&) {
-      throw InputError(source + ": field '" + std::string(key) + "' has the wrong type (" + JsonForMessage(v) + ")");
-    }
-  }
-}
-
-// An optional field: `fallback` when absent, otherwise as Field.
-template <typename T>
-T OptionalField(const json& j, const char* key, T fallback, const std::string& source) {
-  return j.contains(key) ? Field<T>(j, key, source) : fallback;
-}
-
-// A member that must be a JSON object when present.
-const json* OptionalObject(const json& j, const char* key, const std::string& source) {
-  if (!j.contains(key)) return nullptr;
-  if (!j.at(key).is_object()) {
-    throw InputError(source + ": field '" + std::string(key) + "' = " + JsonForMessage(j.at(key)) + ", expected a JSON object");
-  }
-  return &j.at(key);
-}
 
 // Checks a column of integral frame numbers runs 0..n-1 in order, and n is `expected_frames`
 // (any n when that is negative).
@@ -164,55 +120,44 @@ void CheckPixelCoordinate(double v, const char* axis, std::optional<int> extent,
 DatasetInfo ReadInfo(const fs::path& path) { return ParseInfo(ReadFile(path, kMaxJsonFileBytes), path.string()); }
 
 DatasetInfo ParseInfo(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = ParseJson(text, source);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
-    throw InputError(source + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  if (!j.is_object()) throw InputError(source + ": expected a JSON object");
+  const json j = ParseJson(text, source);
+  const JsonFields f(j, source);
   DatasetInfo info;
-  info.format = Field<std::string>(j, "format", source);
-  info.version = Field<int>(j, "version", source);
+  info.format = f.Get<std::string>("format");
+  info.version = f.Get<int>("version");
   // Another kind of file or another version: say only that (its other fields mean something else).
-  if (info.format != kFormatName) {
-    throw InputError(source + ": format = '" + info.format + "', expected '" + kFormatName + "'");
+  if (info.format != kFormatName) f.Fail("format", f.At("format"), std::string("\"") + kFormatName + "\"");
+  if (info.version != kFormatVersion) f.Fail("version", f.At("version"), std::to_string(kFormatVersion));
+  info.scene = f.Get<std::string>("scene", "");
+  info.object = f.Get<std::string>("object");
+  info.seed = f.Get<uint64_t>("seed", 0);
+  info.fps = f.Get<double>("fps");
+  info.width = f.Get<int>("width");
+  info.height = f.Get<int>("height");
+  info.frame_count = f.Get<int>("frame_count");
+  info.has_grid = f.Get<bool>("has_grid", false);
+  info.has_truth = f.Get<bool>("has_truth", true);  // datasets before it were all simulated
+  info.software_version = f.Get<std::string>("software_version", "");
+  info.camera_model = f.Get<std::string>("camera_model", "");
+  if (f.Has("camera")) {
+    const JsonFields cam = f.Child("camera");
+    info.intrinsics = {cam.Get<double>("fx"), cam.Get<double>("fy"), cam.Get<double>("cx"), cam.Get<double>("cy")};
+    cam.Read("position_m", info.camera_pose.position_m);
+    cam.Read("rotation", info.camera_pose.rotation);
   }
-  if (info.version != kFormatVersion) {
-    throw InputError(source + ": version = " + std::to_string(info.version) + ", expected " +
-                     std::to_string(kFormatVersion));
-  }
-  info.scene = OptionalField<std::string>(j, "scene", "", source);
-  info.object = Field<std::string>(j, "object", source);
-  info.seed = OptionalField<uint64_t>(j, "seed", 0, source);
-  info.fps = Field<double>(j, "fps", source);
-  info.width = Field<int>(j, "width", source);
-  info.height = Field<int>(j, "height", source);
-  info.frame_count = Field<int>(j, "frame_count", source);
-  info.has_grid = OptionalField<bool>(j, "has_grid", false, source);
-  info.has_truth = OptionalField<bool>(j, "has_truth", true, source);  // datasets before it were all simulated
-  info.software_version = OptionalField<std::string>(j, "software_version", "", source);
-  info.camera_model = OptionalField<std::string>(j, "camera_model", "", source);
-  if (const json* cam = OptionalObject(j, "camera", source)) {
-    const std::string cs = source + " camera";
-    info.intrinsics = {Field<double>(*cam, "fx", cs), Field<double>(*cam, "fy", cs),
-                       Field<double>(*cam, "cx", cs), Field<double>(*cam, "cy", cs)};
-    info.camera_pose.position_m = OptionalField(*cam, "position_m", info.camera_pose.position_m, cs);
-    info.camera_pose.rotation = OptionalField(*cam, "rotation", info.camera_pose.rotation, cs);
-  }
-  if (const json* c = OptionalObject(j, "calibration", source)) {
-    const std::string cs = source + " calibration";
+  if (f.Has("calibration")) {
+    const JsonFields c = f.Child("calibration");
     SensorCalibration& k = info.calibration;
-    k.preset = OptionalField<std::string>(*c, "preset", "", cs);
-    k.finger_counts_per_motor_rad = OptionalField(*c, "finger_counts_per_motor_rad", 0.0, cs);
-    k.spread_counts_per_motor_rad = OptionalField(*c, "spread_counts_per_motor_rad", 0.0, cs);
-    k.proximal_ratio = OptionalField(*c, "proximal_ratio", 0.0, cs);
-    k.distal_ratio = OptionalField(*c, "distal_ratio", 0.0, cs);
-    k.spread_ratio = OptionalField(*c, "spread_ratio", 0.0, cs);
-    k.strain_offset_counts = OptionalField(*c, "strain_offset_counts", 0.0, cs);
-    k.strain_gain_counts_per_Nm = OptionalField(*c, "strain_gain_counts_per_Nm", 0.0, cs);
-    k.strain_noise_counts = OptionalField(*c, "strain_noise_counts", 0.0, cs);
-    k.strain_max_counts = OptionalField(*c, "strain_max_counts", 0.0, cs);
+    c.Read("preset", k.preset);
+    c.Read("finger_counts_per_motor_rad", k.finger_counts_per_motor_rad);
+    c.Read("spread_counts_per_motor_rad", k.spread_counts_per_motor_rad);
+    c.Read("proximal_ratio", k.proximal_ratio);
+    c.Read("distal_ratio", k.distal_ratio);
+    c.Read("spread_ratio", k.spread_ratio);
+    c.Read("strain_offset_counts", k.strain_offset_counts);
+    c.Read("strain_gain_counts_per_Nm", k.strain_gain_counts_per_Nm);
+    c.Read("strain_noise_counts", k.strain_noise_counts);
+    c.Read("strain_max_counts", k.strain_max_counts);
   }
   info.Validate(source);
   return info;

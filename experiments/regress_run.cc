@@ -80,7 +80,7 @@ fs::path EnsureDataset(const Case& c, const RunOptions& options, const std::stri
         *cached = true;
         return dir;
       }
-    } catch (const nlohmann::json::exception&) {
+    } catch (const InputError&) {
       // A damaged key file: regenerate.
     }
   }

@@ -12,7 +12,8 @@
 #include "common/csv.h"
 #include "common/error.h"
 #include "common/markup_escape.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
+#include "common/json_number.h"
 #include "common/version.h"
 
 namespace softbench::experiments::regress {
@@ -38,8 +39,6 @@ constexpr MetricSpec kMetrics[] = {
     {"hsv", "E"},                         // pixel error of the classical HSV segmentation
 };
 
-std::string Dump(const json& v) { return JsonForMessage(v); }
-
 // The text of one JSON file, or InputError naming it.
 std::string ReadJsonFile(const fs::path& path, const char* what) {
   std::error_code ec;  // a name too long for the system is no such file either (not a filesystem_error)
@@ -47,87 +46,16 @@ std::string ReadJsonFile(const fs::path& path, const char* what) {
   return ReadFile(path, kMaxJsonFileBytes);
 }
 
-// Parses one JSON file's text, or InputError naming the file.
-json ParseText(const std::string& text, const fs::path& path) {
-  try {
-    return ParseJson(text, path.string());
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
-    throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
-  }
+// A list, or one value standing for a list of one.
+std::vector<json> List(const JsonFields& f, const std::string& key) {
+  const json& v = f.At(key);
+  std::vector<json> items = v.is_array() ? v.get<std::vector<json>>() : std::vector<json>{v};
+  if (items.empty()) f.Fail(key, v, "at least one value");
+  return items;
 }
 
-// Field access that names the file and the field in every error.
-class Fields {
- public:
-  Fields(const json& object, std::string file, std::string prefix)
-      : object_(object), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (!object_.is_object()) Fail("", object_, "an object");
-  }
-  bool Has(const std::string& key) const { return object_.contains(key); }
-  const json& At(const std::string& key) const {
-    if (!object_.contains(key)) throw InputError(file_ + ": " + Name(key) + " is missing");
-    return object_.at(key);
-  }
-  [[noreturn]] void Fail(const std::string& key, const json& v, const std::string& expected) const {
-    throw InputError(file_ + ": " + (key.empty() && prefix_.empty() ? std::string("the document") : Name(key)) +
-                     " = " + Dump(v) + ", expected " + expected);
-  }
-  std::string Name(const std::string& key) const {
-    return prefix_.empty() ? key : key.empty() ? prefix_ : prefix_ + "." + key;
-  }
-  std::string String(const std::string& key) const {
-    const json& v = At(key);
-    if (!v.is_string()) Fail(key, v, "a string");
-    return v.get<std::string>();
-  }
-  std::string String(const std::string& key, const std::string& fallback) const {
-    return Has(key) ? String(key) : fallback;
-  }
-  double Number(const std::string& key, double lo, double hi) const {
-    const json& v = At(key);
-    if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi)) {
-      Fail(key, v, "a number in [" + Short(lo) + ", " + Short(hi) + "]");
-    }
-    return v.get<double>();
-  }
-  long long Integer(const std::string& key, long long lo, long long hi) const { return IntegerOf(key, At(key), lo, hi); }
-  long long IntegerOf(const std::string& name, const json& v, long long lo, long long hi) const {
-    if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi) {
-      Fail(name, v, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return v.get<long long>();
-  }
-  // A list, or one value standing for a list of one.
-  std::vector<json> List(const std::string& key) const {
-    const json& v = At(key);
-    std::vector<json> items = v.is_array() ? v.get<std::vector<json>>() : std::vector<json>{v};
-    if (items.empty()) Fail(key, v, "at least one value");
-    return items;
-  }
-  void OnlyKnown(const std::set<std::string>& known) const {
-    for (const auto& [key, value] : object_.items()) {
-      if (known.count(key)) continue;
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(file_ + ": unknown field " + Name(key) + ", expected one of " + list);
-    }
-  }
-  const json& object() const { return object_; }
-  const std::string& file() const { return file_; }
-
-  static std::string Short(double v) {
-    char b[32];
-    std::snprintf(b, sizeof(b), "%g", v);
-    return b;
-  }
-
- private:
-  const json& object_;
-  std::string file_, prefix_;
-};
-
-void CheckFormat(const Fields& f, const char* format) {
-  if (f.Has("format") && f.String("format") != format) f.Fail("format", f.At("format"), std::string("\"") + format + "\"");
+void CheckFormat(const JsonFields& f, const char* format) {
+  if (f.Has("format") && f.Get<std::string>("format") != format) f.Fail("format", f.At("format"), std::string("\"") + format + "\"");
   if (f.Has("version") && f.Integer("version", 0, 1000) != kFormatVersion) {
     f.Fail("version", f.At("version"), std::to_string(kFormatVersion));
   }
@@ -141,25 +69,25 @@ bool KnownToleranceKey(const std::string& key) {
   return false;
 }
 
-std::map<std::string, Tolerance> ReadTolerances(const Fields& parent) {
+std::map<std::string, Tolerance> ReadTolerances(const JsonFields& parent) {
   std::map<std::string, Tolerance> out;
-  const Fields all(parent.At("tolerances"), parent.file(), parent.Name("tolerances"));
-  for (const auto& [key, value] : all.object().items()) {
+  const JsonFields all = parent.Child("tolerances");
+  for (const auto& [key, value] : parent.At("tolerances").items()) {
     if (!KnownToleranceKey(key)) {
       std::string list;
       for (const MetricSpec& m : kMetrics) {
         if (list.find(std::string(m.name) + ",") == std::string::npos) list += std::string(m.name) + ", ";
       }
-      throw InputError(parent.file() + ": unknown metric " + all.Name(key) + ", expected one of " + list +
+      throw InputError(parent.source() + ": unknown metric " + all.Name(key) + ", expected one of " + list +
                        "optionally prefixed by a method (\"hsv.E\")");
     }
-    const Fields t(value, parent.file(), all.Name(key));
-    t.OnlyKnown({"abs", "rel", "why"});
+    const JsonFields t(value, parent.source(), all.Name(key));
     Tolerance tol;
     if (t.Has("abs")) tol.abs = t.Number("abs", 0, 1e9);
     if (t.Has("rel")) tol.rel = t.Number("rel", 0, 1e3);
-    tol.why = t.String("why");
+    tol.why = t.Get<std::string>("why");
     if (tol.why.empty()) t.Fail("why", t.At("why"), "a reason for this tolerance");
+    t.RejectUnknown();
     out[key] = tol;
   }
   return out;
@@ -176,52 +104,10 @@ json ResultsToJson(const Results& results) {
   json j = json::object();
   for (const auto& [id, metrics] : results) {
     json m = json::object();
-    for (const auto& [key, v] : metrics) m[key] = std::isfinite(v) ? json(v) : json(nullptr);
+    for (const auto& [key, v] : metrics) m[key] = NumberOrNull(v);
     j[id] = m;
   }
   return j;
-}
-
-// A suite's "tracker" object: the track flags' names and ranges (vision/tracker_settings.h).
-vision::TrackerSettings ParseTracker(const Fields& t, const std::string& file) {
-  t.OnlyKnown({"roi", "hsv_rect", "tolerance", "grid", "node_spacing", "max_nodes", "motion_threshold", "median",
-               "restore", "arc_weight", "ng_epochs", "shade_min_value", "close", "node_order", "project_nodes",
-               "realign", "seed"});
-  const auto number = [&](const char* name, vision::SettingRange r) { return t.Number(name, r.min, r.max); };
-  const auto integer = [&](const char* name, vision::SettingRange r) {
-    return static_cast<int>(t.Integer(name, r.min, r.max));
-  };
-  const auto on_off = [&](const char* name, std::string* value) {
-    *value = t.String(name);
-    if (*value != "on" && *value != "off") t.Fail(name, t.At(name), "on or off");
-  };
-  vision::TrackerSettings v;
-  if (t.Has("roi")) v.roi = t.String("roi");
-  if (t.Has("hsv_rect")) v.hsv_rect = t.String("hsv_rect");
-  if (t.Has("tolerance")) v.tolerance = t.String("tolerance");
-  if (t.Has("grid")) {
-    v.grid = t.String("grid");
-    if (v.grid != "auto" && v.grid != "on" && v.grid != "off") t.Fail("grid", t.At("grid"), "auto, on or off");
-  }
-  if (t.Has("node_spacing")) v.node_spacing = number("node_spacing", vision::kNodeSpacingRange);
-  if (t.Has("max_nodes")) v.max_nodes = integer("max_nodes", vision::kMaxNodesRange);
-  if (t.Has("motion_threshold")) v.motion_threshold = integer("motion_threshold", vision::kMotionThresholdRange);
-  if (t.Has("median")) v.median = integer("median", vision::kMedianRange);
-  if (t.Has("restore")) v.restore = integer("restore", vision::kRestoreRange);
-  if (t.Has("arc_weight")) v.arc_weight = number("arc_weight", vision::kArcWeightRange);
-  if (t.Has("ng_epochs")) v.ng_epochs = integer("ng_epochs", vision::kNgEpochsRange);
-  if (t.Has("shade_min_value")) v.shade_min_value = number("shade_min_value", vision::kShadeMinValueRange);
-  if (t.Has("close")) v.close = integer("close", vision::kCloseRange);
-  if (t.Has("node_order")) on_off("node_order", &v.node_order);
-  if (t.Has("project_nodes")) on_off("project_nodes", &v.project_nodes);
-  if (t.Has("realign")) v.realign = number("realign", vision::kRealignRange);
-  if (t.Has("seed")) v.seed = static_cast<uint64_t>(t.Integer("seed", 0, 1LL << 53));
-  try {
-    vision::MakeParams(v, std::nullopt);
-  } catch (const InputError& e) {
-    throw InputError(file + ": tracker: " + e.what());
-  }
-  return v;
 }
 
 }  // namespace
@@ -268,40 +154,38 @@ const Tolerance& Suite::ToleranceOf(const std::string& key) const {
 Suite LoadSuite(const fs::path& path) { return ParseSuite(ReadJsonFile(path, "suite"), path); }
 
 Suite ParseSuite(const std::string& text, const fs::path& path) {
-  const json doc = ParseText(text, path);
+  const json doc = ParseJson(text, path.string());
   const std::string file = path.string();
-  const Fields f(doc, file, "");
-  f.OnlyKnown({"format", "version", "name", "description", "scenes", "seeds", "frames", "sizes", "methods",
-               "tracker", "learning", "tolerances"});
+  const JsonFields f(doc, file);
   CheckFormat(f, kSuiteFormat);
   Suite s;
   s.source = path;
-  s.name = f.String("name");
+  s.name = f.Get<std::string>("name");
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+"))) {
     f.Fail("name", f.At("name"), "letters, digits, '_', '.' or '-'");
   }
-  s.description = f.String("description", "");
+  s.description = f.Get<std::string>("description", "");
 
   // What to run: scenes x seeds x frames x sizes, and the methods.
-  const auto scenes = f.List("scenes");
+  const auto scenes = List(f, "scenes");
   for (size_t i = 0; i < scenes.size(); ++i) {
     const std::string name = "scenes[" + std::to_string(i) + "]";
     if (!scenes[i].is_string() || scenes[i].get<std::string>().empty()) f.Fail(name, scenes[i], "a scene name");
     s.scenes.push_back(scenes[i].get<std::string>());
   }
   if (f.Has("seeds")) {
-    const auto seeds = f.List("seeds");
+    const auto seeds = List(f, "seeds");
     for (size_t i = 0; i < seeds.size(); ++i) {
-      s.seeds.push_back(static_cast<uint64_t>(f.IntegerOf("seeds[" + std::to_string(i) + "]", seeds[i], 0, 1LL << 53)));
+      s.seeds.push_back(static_cast<uint64_t>(f.IntegerIn(seeds[i], "seeds[" + std::to_string(i) + "]", 0, 1LL << 53)));
     }
   } else {
     s.seeds = {1};
   }
-  const auto frames = f.List("frames");
+  const auto frames = List(f, "frames");
   for (size_t i = 0; i < frames.size(); ++i) {
-    s.frames.push_back(static_cast<int>(f.IntegerOf("frames[" + std::to_string(i) + "]", frames[i], 2, 100000)));
+    s.frames.push_back(static_cast<int>(f.IntegerIn(frames[i], "frames[" + std::to_string(i) + "]", 2, 100000)));
   }
-  const auto sizes = f.List("sizes");
+  const auto sizes = List(f, "sizes");
   for (size_t i = 0; i < sizes.size(); ++i) {
     const std::string name = "sizes[" + std::to_string(i) + "]";
     std::smatch m;
@@ -319,7 +203,7 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
     throw InputError(file + ": " + FormatCsvNumber(cases) + " cases (scenes x seeds x frames x sizes), expected at most " +
                      std::to_string(kMaxCases));
   }
-  const auto methods = f.List("methods");
+  const auto methods = List(f, "methods");
   for (size_t i = 0; i < methods.size(); ++i) {
     const std::string name = "methods[" + std::to_string(i) + "]";
     const std::string m = methods[i].is_string() ? methods[i].get<std::string>() : "";
@@ -331,23 +215,24 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
   }
 
   // Tracker overrides: the names of the track flags, checked as the flags are.
-  if (f.Has("tracker")) s.tracker = ParseTracker(Fields(f.At("tracker"), file, "tracker"), file);
+  if (f.Has("tracker")) s.tracker = vision::TrackerSettingsFromJson(f.Child("tracker"));
 
   // The learning step.
   if (f.Has("learning")) {
-    const Fields l(f.At("learning"), file, "learning");
-    l.OnlyKnown({"hidden", "epochs", "split", "seed"});
+    const JsonFields l = f.Child("learning");
     if (l.Has("hidden")) s.learning.hidden = static_cast<int>(l.Integer("hidden", 1, 10000));
     if (l.Has("epochs")) s.learning.epochs = static_cast<int>(l.Integer("epochs", 1, 10000000));
     if (l.Has("split")) {
-      s.learning.split = l.String("split");
+      s.learning.split = l.Get<std::string>("split");
       if (s.learning.split != "cycle" && s.learning.split != "random") l.Fail("split", l.At("split"), "cycle or random");
     }
     if (l.Has("seed")) s.learning.seed = static_cast<uint64_t>(l.Integer("seed", 0, 1LL << 53));
+    l.RejectUnknown();
   }
 
   // A tolerance for every metric measured.
   s.tolerances = ReadTolerances(f);
+  f.RejectUnknown();
   for (const std::string& key : s.MetricKeys()) s.ToleranceOf(key);
   return s;
 }
@@ -355,32 +240,27 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
 Baseline LoadBaseline(const fs::path& path) { return ParseBaseline(ReadJsonFile(path, "baseline"), path); }
 
 Baseline ParseBaseline(const std::string& text, const fs::path& path) {
-  const json doc = ParseText(text, path);
+  const json doc = ParseJson(text, path.string());
   const std::string file = path.string();
-  const Fields f(doc, file, "");
-  f.OnlyKnown({"format", "version", "suite", "software_version", "note", "tolerances", "results"});
+  const JsonFields f(doc, file);
   CheckFormat(f, kBaselineFormat);
   Baseline b;
   b.source = path;
-  b.suite = f.String("suite");
-  b.software_version = f.String("software_version", "");
+  b.suite = f.Get<std::string>("suite");
+  b.software_version = f.Get<std::string>("software_version", "");
+  f.Has("note");  // for people; a known field that nothing reads
   if (f.Has("tolerances")) b.tolerances = ReadTolerances(f);
-  const Fields results(f.At("results"), file, "results");
-  for (const auto& [id, metrics] : results.object().items()) {
-    const Fields m(metrics, file, "results." + id);
-    for (const auto& [key, value] : m.object().items()) {
+  const JsonFields results = f.Child("results");
+  for (const auto& [id, metrics] : f.At("results").items()) {
+    const JsonFields m = results.Child(id);
+    for (const auto& [key, value] : metrics.items()) {
       if (!KnownToleranceKey(key) || key.find('.') == std::string::npos) {
         throw InputError(file + ": unknown metric " + m.Name(key) + ", expected method.metric (e.g. ng.E)");
       }
-      if (value.is_null()) {
-        b.results[id][key] = NAN;
-      } else if (value.is_number()) {
-        b.results[id][key] = value.get<double>();
-      } else {
-        m.Fail(key, value, "a number or null");
-      }
+      b.results[id][key] = m.NumberOrNaN(key);
     }
   }
+  f.RejectUnknown();
   return b;
 }
 

@@ -601,7 +601,7 @@ nlohmann::json ToJson(const CompareRun& run, const UnseenForceReport& report, co
   const auto num = NumberOrNull;
   const learning::ComparisonResult& result = report.result;
   const learning::ContourModel& model = run.model;
-  nlohmann::json j = nlohmann::json::parse(learning::ComparisonToJson(result));
+  nlohmann::json j = learning::ComparisonToJson(result);
   j["model"] = fs::weakly_canonical(fs::absolute(options.model)).string();
   j["object"] = model.object;
   j["scene"] = run.scene.name;
@@ -671,7 +671,7 @@ nlohmann::json ToJson(const CompareRun& run, const UnseenForceReport& report, co
   j["track"] = report.track.string();
   j["between_two_forces"] = nlohmann::json::array();
   for (const auto& b : report.between) {
-    j["between_two_forces"].push_back(nlohmann::json::parse(learning::BetweenForcesToJson(b)));
+    j["between_two_forces"].push_back(learning::BetweenForcesToJson(b));
   }
   j["reused_dataset"] = run.reused;
   j["picture"] = picture.string();

@@ -114,7 +114,7 @@ ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet
   return result;
 }
 
-std::string ComparisonToJson(const ComparisonResult& r) {
+json ComparisonToJson(const ComparisonResult& r) {
   json j;
   j["queries"] = r.queries;
   j["tracked_references"] = r.tracked_references;
@@ -125,7 +125,7 @@ std::string ComparisonToJson(const ComparisonResult& r) {
   j["network_gain_over_nearest_neighbour"] = {
       {"tracked", Gain(r.network.tracked.mean_px, r.nearest_neighbour.tracked.mean_px)},
       {"exact", Gain(r.network.exact.mean_px, r.nearest_neighbour.exact.mean_px)}};
-  return j.dump(2) + "\n";
+  return j;
 }
 
 std::pair<int, int> FindForcePair(const ContourModel& model, const SampleSet& samples,
@@ -187,7 +187,7 @@ BetweenForcesCheck CheckBetweenTwoForces(const ContourModel& model, const Sample
   return c;
 }
 
-std::string BetweenForcesToJson(const BetweenForcesCheck& c) {
+json BetweenForcesToJson(const BetweenForcesCheck& c) {
   const auto number = NumberOrNull;
   const json j = {{"sample_a", c.sample_a},
                   {"sample_b", c.sample_b},
@@ -202,7 +202,7 @@ std::string BetweenForcesToJson(const BetweenForcesCheck& c) {
                   {"distance_to_a_px", number(c.distance_to_a_px)},
                   {"distance_to_b_px", number(c.distance_to_b_px)},
                   {"nearer_closer", c.nearer_closer}};
-  return j.dump();
+  return j;
 }
 
 }  // namespace softbench::learning

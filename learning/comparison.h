@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "dataset/dataset.h"
 #include "learning/baselines.h"
@@ -52,7 +53,7 @@ ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet
 //  "nearest_neighbour": {…}, "interpolation": {…},
 //  "network_gain_over_nearest_neighbour": {"tracked": g, "exact": g}}, where g = 1 − network/NN of
 // mean_px (0.3 = 30 % lower error). Values without a reference are null.
-std::string ComparisonToJson(const ComparisonResult& result);
+nlohmann::json ComparisonToJson(const ComparisonResult& result);
 
 // Fig. 11 of the paper ("between two forces"): two measured grasps a and b with (nearly) the same
 // finger positions and different forces, and the network's estimate for the inputs a + w·(b − a). The
@@ -80,7 +81,7 @@ std::pair<int, int> FindForcePair(const ContourModel& model, const SampleSet& sa
 // range or a node count other than the model's.
 BetweenForcesCheck CheckBetweenTwoForces(const ContourModel& model, const SampleSet& samples, int a, int b,
                                          double weight, double min_motion_px = 1.0);
-std::string BetweenForcesToJson(const BetweenForcesCheck& check);  // one JSON object, the fields above
+nlohmann::json BetweenForcesToJson(const BetweenForcesCheck& check);  // one JSON object, the fields above
 
 // Column `c` of a 2K × Q contour matrix as K points.
 std::vector<dataset::Point2> ContourColumn(const Eigen::MatrixXd& contours, Eigen::Index c);

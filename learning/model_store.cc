@@ -12,7 +12,7 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
 #include "common/json_number.h"
 
 namespace softbench::learning {
@@ -37,65 +37,28 @@ json HexArray(const double* data, Eigen::Index n) {
   return a;
 }
 
-// Readers: each names the source and the dotted field path.
-const json& Member(const json& j, const std::string& key, const std::string& where,
-                   const std::string& source) {
-  if (!j.is_object()) throw InputError(source + ": field '" + where + "' is not an object");
-  auto it = j.find(key);
-  if (it == j.end()) {
-    throw InputError(source + ": missing field '" + (where.empty() ? key : where + "." + key) + "'");
-  }
-  return *it;
-}
-
-template <typename T>
-T Get(const json& j, const std::string& key, const std::string& where, const std::string& source) {
-  const json& v = Member(j, key, where, source);
-  const std::string name = where.empty() ? key : where + "." + key;
-  try {
-    if constexpr (std::is_integral_v<T>) {
-      // Exactly an integer that fits T: no truncation of 1e10 or wrapping of -1.
-      const bool fits = v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
-                        : v.is_number_integer() ? v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min()) &&
-                                                      (std::is_unsigned_v<T> || v.get<int64_t>() <= int64_t(std::numeric_limits<T>::max()))
-                                                : false;
-      if (!fits) throw json::type_error::create(302, "not an integer of the field's range", &v);
-    }
-    return v.get<T>();
-  } catch (const json::exception&) {
-    throw InputError(source + ": field '" + name + "' has the wrong type (" + JsonForMessage(v) + ")");
-  }
-}
-
+// A hex-float string as written by HexFloat ("nan" included).
 double ParseHexFloat(const json& v, const std::string& name, const std::string& source) {
-  if (!v.is_string()) {
-    throw InputError(source + ": field '" + name + "' = " + JsonForMessage(v) +
-                     ", expected a hex-float string such as \"0x1.8p+0\"");
-  }
+  if (!v.is_string()) JsonFields::Fail(source, name, v, "a hex-float string such as \"0x1.8p+0\"");
   const std::string& s = v.get_ref<const std::string&>();
   if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) {
-    throw InputError(source + ": field '" + name + "' = \"" + s + "\", expected a hex-float number");
-  }
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) JsonFields::Fail(source, name, v, "a hex-float number");
   return value;
 }
 
-Eigen::VectorXd HexVector(const json& j, const std::string& key, const std::string& where,
-                          Eigen::Index expected, const std::string& why, const std::string& source) {
-  const json& a = Member(j, key, where, source);
-  const std::string name = where + "." + key;
-  if (!a.is_array()) throw InputError(source + ": field '" + name + "' is not an array");
+// The array `key` of `expected` hex floats (`why` says what sets the length); its length is checked
+// before anything that size is allocated.
+Eigen::VectorXd HexVector(const JsonFields& f, const std::string& key, Eigen::Index expected, const std::string& why) {
+  const json& a = f.Array(key);
   if (static_cast<Eigen::Index>(a.size()) != expected) {
-    throw InputError(source + ": field '" + name + "' has " + std::to_string(a.size()) +
-                     " values, expected " + std::to_string(expected) + " (" + why + ")");
+    throw InputError(f.source() + ": " + f.Name(key) + " has " + std::to_string(a.size()) + " values, expected " +
+                     std::to_string(expected) + " (" + why + ")");
   }
   Eigen::VectorXd v(expected);
-  for (Eigen::Index i = 0; i < expected; ++i) {
-    v[i] = ParseHexFloat(a[i], name + "[" + std::to_string(i) + "]", source);
-  }
+  for (Eigen::Index i = 0; i < expected; ++i) v[i] = ParseHexFloat(a[i], f.Name(key) + "[" + std::to_string(i) + "]", f.source());
   return v;
 }
 
@@ -105,25 +68,86 @@ json NormalizationToJson(const Normalization& z) {
           {"span", HexArray(z.span.data(), z.span.size())}};
 }
 
-Normalization NormalizationFromJson(const json& j, const std::string& where, int expected,
-                                    const std::string& source) {
-  Normalization z;
-  z.names = Get<std::vector<std::string>>(j, "names", where, source);
-  if (static_cast<int>(z.names.size()) != expected) {
-    throw InputError(source + ": field '" + where + ".names' has " + std::to_string(z.names.size()) +
+Normalization NormalizationFromJson(const JsonFields& z, int expected) {
+  Normalization n;
+  n.names = z.Get<std::vector<std::string>>("names");
+  if (static_cast<int>(n.names.size()) != expected) {
+    throw InputError(z.source() + ": " + z.Name("names") + " has " + std::to_string(n.names.size()) +
                      " values, expected " + std::to_string(expected));
   }
-  z.lower = HexVector(j, "lower", where, expected, "one per variable", source);
-  z.span = HexVector(j, "span", where, expected, "one per variable", source);
-  return z;
+  n.lower = HexVector(z, "lower", expected, "one per variable");
+  n.span = HexVector(z, "span", expected, "one per variable");
+  return n;
 }
 
-double NumberOrNaN(const json& j, const std::string& key) {
-  auto it = j.find(key);
-  if (it == j.end() || !it->is_number()) return std::numeric_limits<double>::quiet_NaN();
-  return it->get<double>();
+// Training provenance: informative, so only the types are checked.
+TrainingProvenance ReadTraining(const JsonFields& t) {
+  TrainingProvenance p;
+  p.dataset = t.Get<std::string>("dataset");
+  p.track = t.Get<std::string>("track");
+  p.grid = t.Get<std::string>("grid", "");  // added within version 1: optional
+  p.split = t.Get<std::string>("split");
+  p.seed = t.Get<uint64_t>("seed");
+  p.skip_cycles = t.Get<int>("skip_cycles", 0);  // added within version 1: optional
+  if (p.skip_cycles < 0) t.Fail("skip_cycles", t.At("skip_cycles"), ">= 0");
+  p.epochs = t.Get<int>("epochs");
+  p.status = t.Get<std::string>("status");
+  p.train_mse = t.NumberOrNaN("train_mse");
+  p.test_mse = t.NumberOrNaN("test_mse");
+  p.train_samples = t.Get<int>("train_samples");
+  p.test_samples = t.Get<int>("test_samples");
+  p.seconds = t.NumberOrNaN("seconds");
+  return p;
 }
 
+// Resampling of the tracked contours (added within version 1: absent = none).
+ContourResampling ReadResampling(const JsonFields& r) {
+  ContourResampling m;
+  try {
+    m.mode = ParseResampleMode(r.Get<std::string>("mode"));
+  } catch (const InputError& e) {
+    throw InputError(r.source() + ": " + r.Name("mode") + ": " + e.what());
+  }
+  m.points = r.Get<int>("points");
+  m.input_nodes = r.Get<int>("input_nodes");
+  m.contour_nodes = r.Get<int>("contour_nodes");
+  const Eigen::VectorXd centre = HexVector(r, "centre", 2, "x, y");
+  m.centre_x = centre(0), m.centre_y = centre(1);
+  m.Validate(r.source());
+  return m;
+}
+
+// The network: its shape must agree with the header's node count before the weights are read.
+Mlp ReadNetwork(const JsonFields& n, int node_count) {
+  MlpShape s;
+  s.inputs = n.Get<int>("inputs");
+  s.hidden = n.Get<int>("hidden");
+  s.outputs = n.Get<int>("outputs");
+  s.Validate(n.source() + " network");
+  if (s.inputs != kInputCount) n.Fail("inputs", n.At("inputs"), std::to_string(kInputCount));
+  if (s.outputs != 2 * node_count) {
+    n.Fail("outputs", n.At("outputs"), std::to_string(2 * node_count) + " (2 × node_count)");
+  }
+  const std::string hidden_activation = n.Get<std::string>("hidden_activation");
+  const std::string output_activation = n.Get<std::string>("output_activation");
+  if (hidden_activation != "tanh" || output_activation != "linear") {
+    throw InputError(n.source() + ": network activations = '" + hidden_activation + "', '" + output_activation +
+                     "', expected 'tanh', 'linear'");
+  }
+  const std::string dims_i = "hidden " + std::to_string(s.hidden) + " × inputs " + std::to_string(s.inputs);
+  const std::string dims_o = "outputs " + std::to_string(s.outputs) + " × hidden " + std::to_string(s.hidden);
+  const Eigen::Index n_w1 = Eigen::Index{s.hidden} * s.inputs, n_w2 = Eigen::Index{s.outputs} * s.hidden;
+  const Eigen::VectorXd w1 = HexVector(n, "w1", n_w1, dims_i);
+  const Eigen::VectorXd b1 = HexVector(n, "b1", s.hidden, "hidden");
+  const Eigen::VectorXd w2 = HexVector(n, "w2", n_w2, dims_o);
+  const Eigen::VectorXd b2 = HexVector(n, "b2", s.outputs, "outputs");
+  Eigen::VectorXd w(s.ParameterCount());
+  w << w1, b1, w2, b2;
+  if (!w.allFinite()) throw InputError(n.source() + ": network weights contain a non-finite value");
+  Mlp network(s);
+  network.set_parameters(w);
+  return network;
+}
 
 }  // namespace
 
@@ -176,121 +200,31 @@ std::string ModelToJson(const ContourModel& model) {
 
 ContourModel ModelFromJson(const std::string& text, const std::string& source,
                            int expected_node_count) {
-  // A truncated file is not a complete JSON document: say so before anything else.
-  json j;
-  try {
-    j = ParseJson(text, source);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
-    throw InputError(source + ": not a complete JSON document (truncated or corrupt file?): " +
-                     std::string(e.what()));
-  }
-  if (!j.is_object()) throw InputError(source + ": expected a JSON object at the top level");
-
+  const json j = ParseJson(text, source);
+  const JsonFields f(j, source);
   // Header: format and version first, so a file of another kind gets the right message.
-  const std::string format = Get<std::string>(j, "format", "", source);
-  if (format != kModelFormatName) {
-    throw InputError(source + ": format = '" + format + "', expected '" + kModelFormatName + "'");
+  if (f.Get<std::string>("format") != kModelFormatName) {
+    f.Fail("format", f.At("format"), std::string("\"") + kModelFormatName + "\"");
   }
-  const int version = Get<int>(j, "version", "", source);
-  if (version != kModelFormatVersion) {
-    throw InputError(source + ": version = " + std::to_string(version) + ", expected " +
-                     std::to_string(kModelFormatVersion) + " (this software reads model format " +
-                     std::to_string(kModelFormatVersion) + " only)");
+  if (f.Get<int>("version") != kModelFormatVersion) {
+    f.Fail("version", f.At("version"),
+           std::to_string(kModelFormatVersion) + " (this software reads model format " +
+               std::to_string(kModelFormatVersion) + " only)");
   }
   ContourModel model;
-  model.object = Get<std::string>(j, "object", "", source);
-  model.node_count = Get<int>(j, "node_count", "", source);
-  if (model.node_count < 1 || model.node_count > kMaxNodeCount) {
-    throw InputError(source + ": node_count = " + std::to_string(model.node_count) + ", expected 1.." +
-                     std::to_string(kMaxNodeCount));
-  }
+  model.object = f.Get<std::string>("object");
+  model.node_count = static_cast<int>(f.Integer("node_count", 1, kMaxNodeCount));
   if (expected_node_count >= 0 && model.node_count != expected_node_count) {
-    throw InputError(source + ": node_count = " + std::to_string(model.node_count) + ", expected " +
-                     std::to_string(expected_node_count));
+    f.Fail("node_count", f.At("node_count"), std::to_string(expected_node_count));
   }
-  model.software_version = Get<std::string>(j, "software_version", "", source);
-
-  // Training provenance: informative, so only the types are checked.
-  const json& t = Member(j, "training", "", source);
-  TrainingProvenance& p = model.training;
-  p.dataset = Get<std::string>(t, "dataset", "training", source);
-  p.track = Get<std::string>(t, "track", "training", source);
-  // Added within version 1: optional. (value() threw nlohmann's type_error on a grid that is not a string.)
-  p.grid = t.contains("grid") ? Get<std::string>(t, "grid", "training", source) : std::string();
-  p.split = Get<std::string>(t, "split", "training", source);
-  p.seed = Get<uint64_t>(t, "seed", "training", source);
-  // Added within version 1: optional, 0 when absent.
-  p.skip_cycles = t.contains("skip_cycles") ? Get<int>(t, "skip_cycles", "training", source) : 0;
-  if (p.skip_cycles < 0) {
-    throw InputError(source + ": training.skip_cycles = " + std::to_string(p.skip_cycles) + ", expected >= 0");
-  }
-  p.epochs = Get<int>(t, "epochs", "training", source);
-  p.status = Get<std::string>(t, "status", "training", source);
-  p.train_mse = NumberOrNaN(t, "train_mse");
-  p.test_mse = NumberOrNaN(t, "test_mse");
-  p.train_samples = Get<int>(t, "train_samples", "training", source);
-  p.test_samples = Get<int>(t, "test_samples", "training", source);
-  p.seconds = NumberOrNaN(t, "seconds");
-
-  // Resampling of the tracked contours (added within version 1: absent = none).
-  if (j.contains("resampling")) {
-    const json& r = Member(j, "resampling", "", source);
-    ContourResampling& m = model.resampling;
-    try {
-      m.mode = ParseResampleMode(Get<std::string>(r, "mode", "resampling", source));
-    } catch (const InputError& e) {
-      throw InputError(source + ": field 'resampling.mode': " + e.what());
-    }
-    m.points = Get<int>(r, "points", "resampling", source);
-    m.input_nodes = Get<int>(r, "input_nodes", "resampling", source);
-    m.contour_nodes = Get<int>(r, "contour_nodes", "resampling", source);
-    const Eigen::VectorXd centre = HexVector(r, "centre", "resampling", 2, "x, y", source);
-    m.centre_x = centre(0), m.centre_y = centre(1);
-    m.Validate(source);
-  }
-
-  // Network: the shape must agree with the header before the weights are read.
-  const json& n = Member(j, "network", "", source);
-  MlpShape s;
-  s.inputs = Get<int>(n, "inputs", "network", source);
-  s.hidden = Get<int>(n, "hidden", "network", source);
-  s.outputs = Get<int>(n, "outputs", "network", source);
-  s.Validate(source + " network");
-  if (s.inputs != kInputCount) {
-    throw InputError(source + ": network.inputs = " + std::to_string(s.inputs) + ", expected " +
-                     std::to_string(kInputCount));
-  }
-  if (s.outputs != 2 * model.node_count) {
-    throw InputError(source + ": network.outputs = " + std::to_string(s.outputs) + ", expected " +
-                     std::to_string(2 * model.node_count) + " (2 × node_count)");
-  }
-  const std::string hidden_activation = Get<std::string>(n, "hidden_activation", "network", source);
-  const std::string output_activation = Get<std::string>(n, "output_activation", "network", source);
-  if (hidden_activation != "tanh" || output_activation != "linear") {
-    throw InputError(source + ": network activations = '" + hidden_activation + "', '" +
-                     output_activation + "', expected 'tanh', 'linear'");
-  }
-  const std::string dims_i = "hidden " + std::to_string(s.hidden) + " × inputs " + std::to_string(s.inputs);
-  const std::string dims_o = "outputs " + std::to_string(s.outputs) + " × hidden " + std::to_string(s.hidden);
-  const Eigen::Index n_w1 = Eigen::Index{s.hidden} * s.inputs, n_w2 = Eigen::Index{s.outputs} * s.hidden;
-  // Each array is checked against its expected length before anything that size is allocated.
-  const Eigen::VectorXd w1 = HexVector(n, "w1", "network", n_w1, dims_i, source);
-  const Eigen::VectorXd b1 = HexVector(n, "b1", "network", s.hidden, "hidden", source);
-  const Eigen::VectorXd w2 = HexVector(n, "w2", "network", n_w2, dims_o, source);
-  const Eigen::VectorXd b2 = HexVector(n, "b2", "network", s.outputs, "outputs", source);
-  Eigen::VectorXd w(s.ParameterCount());
-  w << w1, b1, w2, b2;
-  if (!w.allFinite()) throw InputError(source + ": network weights contain a non-finite value");
-  model.network = Mlp(s);
-  model.network.set_parameters(w);
-
-  const json& z = Member(j, "normalization", "", source);
-  model.input_normalization =
-      NormalizationFromJson(Member(z, "inputs", "normalization", source), "normalization.inputs",
-                            s.inputs, source);
-  model.output_normalization =
-      NormalizationFromJson(Member(z, "outputs", "normalization", source), "normalization.outputs",
-                            s.outputs, source);
+  model.software_version = f.Get<std::string>("software_version");
+  model.training = ReadTraining(f.Child("training"));
+  if (f.Has("resampling")) model.resampling = ReadResampling(f.Child("resampling"));
+  model.network = ReadNetwork(f.Child("network"), model.node_count);
+  const JsonFields z = f.Child("normalization");
+  const MlpShape& s = model.network.shape();
+  model.input_normalization = NormalizationFromJson(z.Child("inputs"), s.inputs);
+  model.output_normalization = NormalizationFromJson(z.Child("outputs"), s.outputs);
   model.Validate(source);
   return model;
 }
@@ -321,8 +255,8 @@ std::vector<ModelListing> ListModels(const fs::path& dir) {
     // A file that is not complete JSON may be a truncated model, so it is listed as invalid.
     try {
       const json j = ParseJson(ReadFile(f, kMaxJsonFileBytes), f.string());
-      if (!j.is_object() || j.value("format", std::string()) != kModelFormatName) continue;
-    } catch (const std::exception&) {
+      if (!j.is_object() || JsonFields(j, f.string()).Get<std::string>("format", "") != kModelFormatName) continue;
+    } catch (const InputError&) {
     }
     try {
       listing.model = LoadModel(f);

@@ -85,12 +85,7 @@ std::string ResultFile(const std::string& given, const fs::path& root, const cha
 }
 
 std::vector<std::pair<std::string, std::string>> ReadResultTable(const std::string& path) {
-  nlohmann::json json;
-  try {
-    json = ParseJson(ReadFile(path), path);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json json = ParseJson(ReadFile(path), path);
   std::vector<std::pair<std::string, std::string>> rows;
   Flatten(json, "", rows);
   return rows;

@@ -13,7 +13,7 @@
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/manifest.h"
@@ -133,13 +133,15 @@ std::optional<Checkpoint> ReadCheckpoint(const fs::path& staging) {
   if (!fs::exists(staging / kCheckpointFile, ec)) return std::nullopt;
   try {
     const json j = ParseJson(ReadFile(staging / kCheckpointFile, kMaxJsonFileBytes), kCheckpointFile);
+    const JsonFields f(j, kCheckpointFile);
     Checkpoint c;
-    c.run = j.at("run");
-    c.frames_done = j.at("frames_done").get<int>();
-    for (const auto& [file, header] : StreamedCsvs()) c.bytes[file] = j.at("bytes").at(file).get<uintmax_t>();
-    c.bytes[dataset::kManifestFile] = j.at("bytes").at(dataset::kManifestFile).get<uintmax_t>();
+    c.run = f.At("run");
+    c.frames_done = f.Get<int>("frames_done");
+    const JsonFields bytes = f.Child("bytes");
+    for (const auto& [file, header] : StreamedCsvs()) c.bytes[file] = bytes.Get<uintmax_t>(file);
+    c.bytes[dataset::kManifestFile] = bytes.Get<uintmax_t>(dataset::kManifestFile);
     return c;
-  } catch (const std::exception&) {
+  } catch (const InputError&) {
     return std::nullopt;
   }
 }

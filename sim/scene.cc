@@ -10,7 +10,7 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
 #include "common/output_guard.h"
 
 #ifndef SOFTBENCH_SOURCE_DIR
@@ -22,63 +22,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Reads the fields of one JSON object, remembering which were used so unknown ones are reported.
-class FieldReader {
- public:
-  FieldReader(const json& j, std::string path, const std::string& source)
-      : j_(j), path_(std::move(path)), source_(source) {
-    if (!j_.is_object()) throw InputError(source_ + ": " + path_ + " must be a JSON object");
-  }
-
-  template <typename T>
-  void Read(const char* key, T& out) {
-    used_.insert(key);
-    if (!j_.contains(key)) return;
-    const json& v = j_.at(key);
-    // An int field takes an integer that fits, never a cast of a fraction or of 1e30.
-    if constexpr (std::is_same_v<T, int>) {
-      if (!v.is_number_integer() ||
-          (v.is_number_unsigned() ? v.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max())
-                                  : (v.get<int64_t>() < std::numeric_limits<int>::min() ||
-                                     v.get<int64_t>() > std::numeric_limits<int>::max()))) {
-        throw InputError(source_ + ": " + Name(key) + " = " + JsonForMessage(v) + ", expected an integer");
-      }
-    }
-    try {
-      out = v.get<T>();
-    } catch (const json::exception&) {
-      throw InputError(source_ + ": " + Name(key) + " = " + JsonForMessage(v) + " has the wrong type");
-    }
-  }
-
-  FieldReader Child(const char* key) {
-    used_.insert(key);
-    static const json kEmpty = json::object();
-    return FieldReader(j_.contains(key) ? j_.at(key) : kEmpty, Name(key), source_);
-  }
-
-  const json* Raw(const char* key) {
-    used_.insert(key);
-    return j_.contains(key) ? &j_.at(key) : nullptr;
-  }
-
-  void RejectUnknown() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!used_.count(it.key())) {
-        throw InputError(source_ + ": unknown field " + Name(it.key().c_str()));
-      }
-    }
-  }
-
-  std::string Name(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  const json& j_;
-  std::string path_;
-  const std::string& source_;
-  std::set<std::string> used_;
-};
 
 std::string Num(double v) {
   char b[32];
@@ -291,10 +234,10 @@ SensorSpec SensorPreset(const std::string& name, const std::string& source) {
 namespace {
 
 // The scene file's "camera_model" section: a preset, then fields overriding it.
-CameraModelSpec ReadCameraModel(FieldReader k, const std::string& source) {
+CameraModelSpec ReadCameraModel(const JsonFields& k) {
   CameraModelSpec c;
   k.Read("preset", c.preset);
-  c = CameraModelPreset(c.preset, source);
+  c = CameraModelPreset(c.preset, k.source());
   k.Read("read_noise", c.read_noise);
   k.Read("shot_noise", c.shot_noise);
   k.Read("blur_px", c.blur_px);
@@ -308,7 +251,7 @@ CameraModelSpec ReadCameraModel(FieldReader k, const std::string& source) {
 }
 
 // The scene file's "background" section, with its distractors.
-BackgroundSpec ReadBackground(FieldReader b, const std::string& source) {
+BackgroundSpec ReadBackground(const JsonFields& b) {
   BackgroundSpec g;
   b.Read("color", g.color);
   b.Read("change", g.change);
@@ -316,10 +259,10 @@ BackgroundSpec ReadBackground(FieldReader b, const std::string& source) {
   b.Read("change_duration_s", g.change_duration_s);
   b.Read("color2", g.color2);
   b.Read("texture", g.texture);
-  if (const json* list = b.Raw("distractors")) {
-    if (!list->is_array()) throw InputError(source + ": background.distractors must be a JSON array");
-    for (size_t i = 0; i < list->size(); ++i) {
-      FieldReader d((*list)[i], "background.distractors[" + std::to_string(i) + "]", source);
+  if (b.Has("distractors")) {
+    const json& list = b.Array("distractors");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const JsonFields d(list[i], b.source(), b.Name("distractors") + "[" + std::to_string(i) + "]");
       DistractorSpec x;
       d.Read("shape", x.shape);
       d.Read("color", x.color);
@@ -333,133 +276,128 @@ BackgroundSpec ReadBackground(FieldReader b, const std::string& source) {
   return g;
 }
 
+// The scene file's "object" section, with its optional material target.
+ObjectSpec ReadObject(const JsonFields& o) {
+  ObjectSpec x;
+  o.Read("name", x.name);
+  o.Read("material", x.material);
+  o.Read("shape", x.shape);
+  o.Read("size_m", x.size_m);
+  o.Read("element_spacing_m", x.element_spacing_m);
+  o.Read("element_radius_m", x.element_radius_m);
+  o.Read("skin_inflate_m", x.skin_inflate_m);
+  o.Read("mass_kg", x.mass_kg);
+  o.Read("stiffness_timeconst_s", x.stiffness_timeconst_s);
+  o.Read("coupling_timeconst_s", x.coupling_timeconst_s);
+  o.Read("damping_ratio", x.damping_ratio);
+  o.Read("element_stiffness_N_m", x.element_stiffness_N_m);
+  o.Read("element_armature_kg", x.element_armature_kg);
+  o.Read("friction", x.friction);
+  o.Read("position_m", x.position_m);
+  o.Read("yaw_deg", x.yaw_deg);
+  o.Read("color", x.color);
+  if (o.Has("target")) {
+    x.has_target = true;
+    const JsonFields t = o.Child("target");
+    x.target_youngs_modulus_kPa = t.Get<double>("youngs_modulus_kPa");
+    x.target_poisson_ratio = t.Get<double>("poisson_ratio");
+    t.Read("source", x.target_source);
+    t.RejectUnknown();
+  }
+  o.Read("grid", x.grid);
+  o.Read("grid_lines", x.grid_lines);
+  o.RejectUnknown();
+  return x;
+}
+
+// The scene file's "sensors" section: a preset, then fields overriding it.
+SensorSpec ReadSensors(const JsonFields& n) {
+  SensorSpec x;
+  n.Read("preset", x.preset);
+  x = SensorPreset(x.preset, n.source());
+  n.Read("encoder_counts_per_rev", x.encoder_counts_per_rev);
+  n.Read("strain_offset_counts", x.strain_offset_counts);
+  n.Read("strain_gain_counts_per_Nm", x.strain_gain_counts_per_Nm);
+  n.Read("strain_noise_counts", x.strain_noise_counts);
+  n.Read("strain_max_counts", x.strain_max_counts);
+  n.RejectUnknown();
+  return x;
+}
+
+// The scene file's "script" section: the squeeze cycles.
+ScriptSpec ReadScript(const JsonFields& sc) {
+  ScriptSpec x;
+  sc.Read("open_deg", x.open_deg);
+  sc.Read("synchronized", x.synchronized);
+  sc.Read("finger_delay_s", x.finger_delay_s);
+  sc.Read("finger_scale", x.finger_scale);
+  sc.Read("force_scale", x.force_scale);
+  sc.Read("settle_s", x.settle_s);
+  if (sc.Has("cycles")) {
+    const json& cycles = sc.Array("cycles");
+    for (size_t c = 0; c < cycles.size(); ++c) {
+      const JsonFields cy(cycles[c], sc.source(), sc.Name("cycles") + "[" + std::to_string(c) + "]");
+      CycleSpec spec;
+      cy.Read("close_s", spec.close_s);
+      cy.Read("hold_s", spec.hold_s);
+      cy.Read("open_s", spec.open_s);
+      cy.Read("rest_s", spec.rest_s);
+      cy.Read("peak_deg", spec.peak_deg);
+      cy.RejectUnknown();
+      x.cycles.push_back(spec);
+    }
+  }
+  sc.RejectUnknown();
+  if (x.synchronized) x.finger_delay_s = {0, 0, 0};
+  return x;
+}
+
 }  // namespace
 
 Scene ParseScene(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = ParseJson(text, source);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
-    throw InputError(source + ": not valid JSON (" + e.what() + ")");
-  }
+  const json j = ParseJson(text, source);
+  const JsonFields root(j, source);
   Scene s;
-  FieldReader root(j, "", source);
   root.Read("name", s.name);
   root.Read("description", s.description);
   root.Read("timestep_s", s.timestep_s);
   root.Read("solver_iterations", s.solver_iterations);
   root.Read("solver_tolerance", s.solver_tolerance);
-  {
-    FieldReader o = root.Child("object");
-    ObjectSpec& x = s.object;
-    o.Read("name", x.name);
-    o.Read("material", x.material);
-    o.Read("shape", x.shape);
-    o.Read("size_m", x.size_m);
-    o.Read("element_spacing_m", x.element_spacing_m);
-    o.Read("element_radius_m", x.element_radius_m);
-    o.Read("skin_inflate_m", x.skin_inflate_m);
-    o.Read("mass_kg", x.mass_kg);
-    o.Read("stiffness_timeconst_s", x.stiffness_timeconst_s);
-    o.Read("coupling_timeconst_s", x.coupling_timeconst_s);
-    o.Read("damping_ratio", x.damping_ratio);
-    o.Read("element_stiffness_N_m", x.element_stiffness_N_m);
-    o.Read("element_armature_kg", x.element_armature_kg);
-    o.Read("friction", x.friction);
-    o.Read("position_m", x.position_m);
-    o.Read("yaw_deg", x.yaw_deg);
-    o.Read("color", x.color);
-    if (o.Raw("target")) {
-      x.has_target = true;
-      FieldReader t = o.Child("target");
-      if (!t.Raw("youngs_modulus_kPa") || !t.Raw("poisson_ratio")) {
-        throw InputError(source + ": object.target needs youngs_modulus_kPa, poisson_ratio and source");
-      }
-      t.Read("youngs_modulus_kPa", x.target_youngs_modulus_kPa);
-      t.Read("poisson_ratio", x.target_poisson_ratio);
-      t.Read("source", x.target_source);
-      t.RejectUnknown();
-    }
-    o.Read("grid", x.grid);
-    o.Read("grid_lines", x.grid_lines);
-    o.RejectUnknown();
-  }
-  if (root.Raw("pedestal")) {
-    FieldReader p = root.Child("pedestal");
+  s.object = ReadObject(root.OptionalChild("object"));
+  if (root.Has("pedestal")) {
+    const JsonFields p = root.Child("pedestal");
     s.pedestal.enabled = true;
     p.Read("height_m", s.pedestal.height_m);
     p.Read("radius_m", s.pedestal.radius_m);
     p.Read("glue_radius_m", s.pedestal.glue_radius_m);
     p.RejectUnknown();
   }
-  {
-    FieldReader c = root.Child("camera");
-    c.Read("height_m", s.camera.height_m);
-    c.Read("fovy_deg", s.camera.fovy_deg);
-    c.RejectUnknown();
-  }
-  if (root.Raw("camera_model")) s.camera_model = ReadCameraModel(root.Child("camera_model"), source);
-  {
-    FieldReader l = root.Child("lighting");
-    l.Read("intensity", s.lighting.intensity);
-    l.Read("drift_amplitude", s.lighting.drift_amplitude);
-    l.Read("drift_period_s", s.lighting.drift_period_s);
-    l.RejectUnknown();
-  }
-  s.background = ReadBackground(root.Child("background"), source);
-  {
-    FieldReader n = root.Child("sensors");
-    n.Read("preset", s.sensors.preset);
-    s.sensors = SensorPreset(s.sensors.preset, source);
-    n.Read("encoder_counts_per_rev", s.sensors.encoder_counts_per_rev);
-    n.Read("strain_offset_counts", s.sensors.strain_offset_counts);
-    n.Read("strain_gain_counts_per_Nm", s.sensors.strain_gain_counts_per_Nm);
-    n.Read("strain_noise_counts", s.sensors.strain_noise_counts);
-    n.Read("strain_max_counts", s.sensors.strain_max_counts);
-    n.RejectUnknown();
-  }
-  {
-    FieldReader r = root.Child("render");
-    r.Read("width", s.render.width);
-    r.Read("height", s.render.height);
-    r.Read("fps", s.render.fps);
-    r.Read("frames", s.render.frames);
-    r.RejectUnknown();
-  }
-  {
-    FieldReader h = root.Child("hand");
-    h.Read("spread_deg", s.hand.spread_deg);
-    h.Read("breakaway_torque_Nm", s.hand.breakaway_torque_Nm);
-    h.Read("stall_torque_Nm", s.hand.stall_torque_Nm);
-    h.RejectUnknown();
-  }
-  {
-    FieldReader sc = root.Child("script");
-    sc.Read("open_deg", s.script.open_deg);
-    sc.Read("synchronized", s.script.synchronized);
-    sc.Read("finger_delay_s", s.script.finger_delay_s);
-    sc.Read("finger_scale", s.script.finger_scale);
-    sc.Read("force_scale", s.script.force_scale);
-    sc.Read("settle_s", s.script.settle_s);
-    if (const json* cycles = sc.Raw("cycles")) {
-      if (!cycles->is_array()) throw InputError(source + ": script.cycles must be an array");
-      for (size_t c = 0; c < cycles->size(); ++c) {
-        FieldReader cy((*cycles)[c], "script.cycles[" + std::to_string(c) + "]", source);
-        CycleSpec spec;
-        cy.Read("close_s", spec.close_s);
-        cy.Read("hold_s", spec.hold_s);
-        cy.Read("open_s", spec.open_s);
-        cy.Read("rest_s", spec.rest_s);
-        cy.Read("peak_deg", spec.peak_deg);
-        cy.RejectUnknown();
-        s.script.cycles.push_back(spec);
-      }
-    }
-    sc.RejectUnknown();
-  }
+  const JsonFields c = root.OptionalChild("camera");
+  c.Read("height_m", s.camera.height_m);
+  c.Read("fovy_deg", s.camera.fovy_deg);
+  c.RejectUnknown();
+  if (root.Has("camera_model")) s.camera_model = ReadCameraModel(root.Child("camera_model"));
+  const JsonFields l = root.OptionalChild("lighting");
+  l.Read("intensity", s.lighting.intensity);
+  l.Read("drift_amplitude", s.lighting.drift_amplitude);
+  l.Read("drift_period_s", s.lighting.drift_period_s);
+  l.RejectUnknown();
+  s.background = ReadBackground(root.OptionalChild("background"));
+  s.sensors = ReadSensors(root.OptionalChild("sensors"));
+  const JsonFields r = root.OptionalChild("render");
+  r.Read("width", s.render.width);
+  r.Read("height", s.render.height);
+  r.Read("fps", s.render.fps);
+  r.Read("frames", s.render.frames);
+  r.RejectUnknown();
+  const JsonFields h = root.OptionalChild("hand");
+  h.Read("spread_deg", s.hand.spread_deg);
+  h.Read("breakaway_torque_Nm", s.hand.breakaway_torque_Nm);
+  h.Read("stall_torque_Nm", s.hand.stall_torque_Nm);
+  h.RejectUnknown();
+  s.script = ReadScript(root.OptionalChild("script"));
   root.RejectUnknown();
   if (s.name.empty()) s.name = fs::path(source).stem().string();
-  if (s.script.synchronized) s.script.finger_delay_s = {0, 0, 0};
   s.Validate(source);
   return s;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -12,7 +13,7 @@
 #include "common/content_hash.h"
 #include "common/csv.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/manifest.h"
@@ -39,46 +40,39 @@ std::string SafeName(const std::string& s) {
   return out;
 }
 
-// A list of finite numbers (or integers), refusing duplicates: each value names folders.
-std::vector<double> NumberList(const json& j, const std::string& field, const std::string& source) {
-  if (!j.is_array() || j.empty()) throw InputError(source + ": " + field + " = " + JsonForMessage(j) + ", expected a non-empty array of numbers");
-  std::vector<double> v;
+// A non-empty list of finite numbers, refusing duplicates: each value names folders.
+std::vector<double> NumberList(const JsonFields& f, const std::string& key) {
+  const json& list = f.At(key);
+  if (!list.is_array() || list.empty()) f.Fail(key, list, "a non-empty array of numbers");
+  const std::vector<double> v = f.Get<std::vector<double>>(key);
   std::set<std::string> seen;
-  for (size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_number() || !std::isfinite(j[i].get<double>())) {
-      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + ", expected a number");
-    }
-    v.push_back(j[i].get<double>());
-    if (!seen.insert(FormatCsvNumber(v.back())).second) {
-      throw InputError(source + ": " + field + "[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + " is listed twice");
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!seen.insert(FormatCsvNumber(v[i])).second) {
+      throw InputError(f.source() + ": " + key + "[" + std::to_string(i) + "] = " + JsonForMessage(list[i]) + " is listed twice");
     }
   }
   return v;
 }
 
-std::vector<uint64_t> Seeds(const json& j, const std::string& source) {
+// The seeds: a list of distinct integers >= 0, or {"first": A, "count": N} for A, A+1, ..., A+N-1.
+std::vector<uint64_t> Seeds(const JsonFields& f) {
+  const json& j = f.At("seeds");
   std::vector<uint64_t> seeds;
   if (j.is_object()) {
-    // {"first": A, "count": N}: seeds A, A+1, ..., A+N-1.
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (it.key() != "first" && it.key() != "count") throw InputError(source + ": unknown field seeds." + it.key());
-    }
-    if (!j.contains("first") || !j["first"].is_number_unsigned() || !j.contains("count") ||
-        !j["count"].is_number_unsigned() || j["count"].get<uint64_t>() == 0 || j["count"].get<uint64_t>() > kMaxJobs) {
-      throw InputError(source + ": seeds = " + JsonForMessage(j) + ", expected {\"first\": A, \"count\": N} with integers A >= 0, 1 <= N <= " +
-                       std::to_string(kMaxJobs));
-    }
-    for (uint64_t i = 0; i < j["count"].get<uint64_t>(); ++i) seeds.push_back(j["first"].get<uint64_t>() + i);
+    const JsonFields range = f.Child("seeds");
+    const uint64_t first = range.Get<uint64_t>("first");
+    const auto count = static_cast<uint64_t>(range.Integer("count", 1, kMaxJobs));
+    range.RejectUnknown();
+    for (uint64_t i = 0; i < count; ++i) seeds.push_back(first + i);
     return seeds;
   }
-  if (!j.is_array() || j.empty()) throw InputError(source + ": seeds = " + JsonForMessage(j) + ", expected a non-empty array of integers >= 0 or {\"first\": A, \"count\": N}");
+  if (!j.is_array() || j.empty()) f.Fail("seeds", j, "a non-empty array of integers >= 0 or {\"first\": A, \"count\": N}");
   std::set<uint64_t> seen;
   for (size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_number_unsigned()) {
-      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + ", expected an integer >= 0");
-    }
+    const std::string name = "seeds[" + std::to_string(i) + "]";
+    if (!j[i].is_number_unsigned()) JsonFields::Fail(f.source(), name, j[i], "an integer >= 0");
     if (!seen.insert(j[i].get<uint64_t>()).second) {
-      throw InputError(source + ": seeds[" + std::to_string(i) + "] = " + JsonForMessage(j[i]) + " is listed twice");
+      throw InputError(f.source() + ": " + name + " = " + JsonForMessage(j[i]) + " is listed twice");
     }
     seeds.push_back(j[i].get<uint64_t>());
   }
@@ -99,19 +93,19 @@ json JobToJson(const SweepJob& j) {
           {"fps", j.fps}};
 }
 
-SweepJob JobFromJson(const json& j) {
+SweepJob JobFromJson(const JsonFields& j) {
   SweepJob job;
-  job.index = j.at("index").get<int>();
-  job.name = j.at("name").get<std::string>();
-  job.scene = j.at("scene").get<std::string>();
-  job.scene_sha256 = j.at("scene_sha256").get<std::string>();
-  job.seed = j.at("seed").get<uint64_t>();
-  job.force_level = j.at("force_level").get<double>();
-  job.lighting_drift = j.at("lighting_drift").get<double>();
-  job.frames = j.at("frames").get<int>();
-  job.width = j.at("width").get<int>();
-  job.height = j.at("height").get<int>();
-  job.fps = j.at("fps").get<double>();
+  job.index = j.Get<int>("index");
+  job.name = j.Get<std::string>("name");
+  job.scene = j.Get<std::string>("scene");
+  job.scene_sha256 = j.Get<std::string>("scene_sha256");
+  job.seed = j.Get<uint64_t>("seed");
+  job.force_level = j.Get<double>("force_level");
+  job.lighting_drift = j.Get<double>("lighting_drift");
+  job.frames = j.Get<int>("frames");
+  job.width = j.Get<int>("width");
+  job.height = j.Get<int>("height");
+  job.fps = j.Get<double>("fps");
   return job;
 }
 
@@ -132,9 +126,13 @@ std::vector<SweepJob> ReadPlan(const fs::path& dir) {
   }
   try {
     const json j = ParseJson(ReadFile(path, kMaxJsonFileBytes), path.string());
-    if (j.at("format") != "softbench-sweep" || j.at("version") != 1) throw InputError("");
+    const JsonFields plan(j, path.string());
+    if (plan.Get<std::string>("format") != "softbench-sweep" || plan.Get<int>("version") != 1) throw InputError("");
+    const json& list = plan.Array("jobs");
     std::vector<SweepJob> jobs;
-    for (const json& job : j.at("jobs")) jobs.push_back(JobFromJson(job));
+    for (size_t i = 0; i < list.size(); ++i) {
+      jobs.push_back(JobFromJson(JsonFields(list[i], path.string(), "jobs[" + std::to_string(i) + "]")));
+    }
     return jobs;
   } catch (const std::exception&) {
     throw InputError(path.string() + ": not a softbench sweep plan (format softbench-sweep, version 1)");
@@ -156,8 +154,9 @@ std::string IncompleteReason(const SweepJob& job, const fs::path& folder) {
     std::string saved = "no frame saved yet";
     try {
       const json c = ParseJson(ReadFile(staging / "resume.json", kMaxJsonFileBytes), "resume.json");
-      saved = std::to_string(c.at("frames_done").get<int>()) + " of " + std::to_string(job.frames) + " frames saved";
-    } catch (const std::exception&) {
+      saved = std::to_string(JsonFields(c, "resume.json").Get<int>("frames_done")) + " of " +
+              std::to_string(job.frames) + " frames saved";
+    } catch (const InputError&) {
     }
     return "incomplete: interrupted or still running (" + saved + " in " + staging.filename().string() + ")";
   }
@@ -194,77 +193,82 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
   return ParseSweep(ReadFile(file, kMaxJsonFileBytes), file, scenes_dir);
 }
 
+namespace {
+
+// `scene` with the values the sweep sets for `job`.
+Scene ApplyJob(const SweepJob& job, Scene scene) {
+  scene.render.frames = job.frames;
+  scene.render.width = job.width;
+  scene.render.height = job.height;
+  scene.render.fps = job.fps;
+  scene.lighting.drift_amplitude = job.lighting_drift;
+  scene.script.force_scale = job.force_level;
+  return scene;
+}
+
+// What a sweep file asks for: its axes, and the render settings it overrides (unset: the scene's).
+struct SweepAxes {
+  std::vector<std::string> scenes;
+  std::vector<uint64_t> seeds;
+  std::vector<double> forces{1.0};
+  std::vector<double> drifts;  // empty: each scene's own
+  std::optional<int> frames, width, height;
+  std::optional<double> fps;
+};
+
+SweepAxes ReadSweepAxes(const json& j, const std::string& source) {
+  const JsonFields f(j, source);
+  SweepAxes axes;
+  const json& scenes = f.At("scenes");
+  if (!scenes.is_array() || scenes.empty()) f.Fail("scenes", scenes, "a non-empty array of scene names");
+  for (size_t s = 0; s < scenes.size(); ++s) {
+    if (!scenes[s].is_string()) JsonFields::Fail(source, "scenes[" + std::to_string(s) + "]", scenes[s], "a scene name");
+    axes.scenes.push_back(scenes[s].get<std::string>());
+  }
+  axes.seeds = Seeds(f);
+  if (f.Has("force_levels")) axes.forces = NumberList(f, "force_levels");
+  if (f.Has("lighting_drift")) axes.drifts = NumberList(f, "lighting_drift");
+  if (f.Has("frames")) axes.frames = f.Get<int>("frames");  // exactly an int: get<int>() of 4294967298 gave 2 frames
+  if (const json* size = f.Find("size")) {
+    std::smatch m;
+    const std::string text = size->is_string() ? size->get<std::string>() : "";
+    if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
+      f.Fail("size", *size, "\"WIDTHxHEIGHT\", e.g. \"160x120\"");
+    }
+    axes.width = std::stoi(m[1]);
+    axes.height = std::stoi(m[2]);
+  }
+  if (f.Has("fps")) axes.fps = f.Get<double>("fps");
+  f.RejectUnknown();
+  return axes;
+}
+
+}  // namespace
+
 Sweep ParseSweep(const std::string& text, const fs::path& file, const fs::path& scenes_dir) {
   const std::string source = "sweep " + file.string();
-  json j;
-  try {
-    j = ParseJson(text, source);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large for a double
-    throw InputError(source + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!j.is_object()) throw InputError(source + ": expected a JSON object");
-  static const std::set<std::string> kFields = {"scenes", "seeds", "force_levels", "lighting_drift", "frames", "size", "fps"};
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!kFields.count(it.key())) throw InputError(source + ": unknown field " + it.key());
-  }
-  for (const char* required : {"scenes", "seeds"}) {
-    if (!j.contains(required)) throw InputError(source + ": " + required + " is missing");
-  }
-
-  // The axes of the sweep.
-  const json& scenes = j["scenes"];
-  if (!scenes.is_array() || scenes.empty()) throw InputError(source + ": scenes = " + JsonForMessage(scenes) + ", expected a non-empty array of scene names");
-  const std::vector<uint64_t> seeds = Seeds(j["seeds"], source);
-  const std::vector<double> forces = j.contains("force_levels") ? NumberList(j["force_levels"], "force_levels", source) : std::vector<double>{1.0};
-  std::vector<double> drifts;  // empty: each scene's own
-  if (j.contains("lighting_drift")) drifts = NumberList(j["lighting_drift"], "lighting_drift", source);
-  int frames = -1, width = -1, height = -1;
-  double fps = -1;
-  if (j.contains("frames")) {
-    // An integer that fits an int: get<int>() of 4294967298 gave 2 frames.
-    const json& f = j["frames"];
-    if (!f.is_number_integer() || (f.is_number_unsigned() ? f.get<uint64_t>() > uint64_t(std::numeric_limits<int>::max())
-                                                          : (f.get<int64_t>() < std::numeric_limits<int>::min() ||
-                                                             f.get<int64_t>() > std::numeric_limits<int>::max()))) {
-      throw InputError(source + ": frames = " + JsonForMessage(f) + ", expected an integer");
-    }
-    frames = f.get<int>();
-  }
-  if (j.contains("size")) {
-    std::smatch m;
-    const std::string size = j["size"].is_string() ? j["size"].get<std::string>() : "";
-    if (!std::regex_match(size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
-      throw InputError(source + ": size = " + JsonForMessage(j["size"]) + ", expected \"WIDTHxHEIGHT\", e.g. \"160x120\"");
-    }
-    width = std::stoi(m[1]);
-    height = std::stoi(m[2]);
-  }
-  if (j.contains("fps")) {
-    if (!j["fps"].is_number()) throw InputError(source + ": fps = " + JsonForMessage(j["fps"]) + ", expected a number");
-    fps = j["fps"].get<double>();
-  }
-
+  const SweepAxes axes = ReadSweepAxes(ParseJson(text, source), source);
   // Expand: scenes, then force levels, lighting drifts, seeds (the innermost).
   Sweep sweep;
   sweep.file = file;
   std::set<std::string> names;
-  for (size_t s = 0; s < scenes.size(); ++s) {
-    if (!scenes[s].is_string()) throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) + ", expected a scene name");
+  for (size_t s = 0; s < axes.scenes.size(); ++s) {
+    const std::string value = "scenes[" + std::to_string(s) + "]";
     fs::path scene_file;
     std::string scene_text;
     Scene base;
     try {
-      scene_file = ResolveScene(scenes[s].get<std::string>(), scenes_dir);
+      scene_file = ResolveScene(axes.scenes[s], scenes_dir);
       scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
       base = ParseScene(scene_text, scene_file.string());
     } catch (const InputError& e) {
       // The scene is one of the sweep's values: name the sweep file too.
-      throw InputError(source + ": scenes[" + std::to_string(s) + "]: " + e.what());
+      throw InputError(source + ": " + value + ": " + e.what());
     }
-    const std::vector<double> scene_drifts = drifts.empty() ? std::vector<double>{base.lighting.drift_amplitude} : drifts;
-    for (double force : forces) {
-      for (double drift : scene_drifts) {
-        for (uint64_t seed : seeds) {
+    const std::vector<double> drifts = axes.drifts.empty() ? std::vector<double>{base.lighting.drift_amplitude} : axes.drifts;
+    for (double force : axes.forces) {
+      for (double drift : drifts) {
+        for (uint64_t seed : axes.seeds) {
           SweepJob job;
           job.index = static_cast<int>(sweep.jobs.size());
           job.scene = base.name;
@@ -273,26 +277,20 @@ Sweep ParseSweep(const std::string& text, const fs::path& file, const fs::path& 
           job.seed = seed;
           job.force_level = force;
           job.lighting_drift = drift;
-          job.frames = j.contains("frames") ? frames : base.render.frames;
-          job.width = j.contains("size") ? width : base.render.width;
-          job.height = j.contains("size") ? height : base.render.height;
-          job.fps = j.contains("fps") ? fps : base.render.fps;
+          job.frames = axes.frames.value_or(base.render.frames);
+          job.width = axes.width.value_or(base.render.width);
+          job.height = axes.height.value_or(base.render.height);
+          job.fps = axes.fps.value_or(base.render.fps);
           job.name = SafeName(job.scene) + "_f" + FormatCsvNumber(force) + "_l" + FormatCsvNumber(drift) + "_s" +
                      std::to_string(seed);
           if (!names.insert(job.name).second) {
-            throw InputError(source + ": scenes[" + std::to_string(s) + "] = " + JsonForMessage(scenes[s]) +
-                             " gives job " + job.name + " twice (a scene listed twice?)");
+            throw InputError(source + ": " + value + " = \"" + axes.scenes[s] + "\" gives job " + job.name +
+                             " twice (a scene listed twice?)");
           }
           // The first job of each scene and force level validates the values the sweep sets.
-          if (seed == seeds.front()) {
-            Scene check = base;
-            check.render.frames = job.frames;
-            check.render.width = job.width;
-            check.render.height = job.height;
-            check.render.fps = job.fps;
-            check.lighting.drift_amplitude = drift;
-            check.script.force_scale = force;
-            check.Validate(source + ", job " + job.name + " (scene " + scene_file.string() + " with the sweep's values)");
+          if (seed == axes.seeds.front()) {
+            ApplyJob(job, base).Validate(source + ", job " + job.name + " (scene " + scene_file.string() +
+                                         " with the sweep's values)");
           }
           sweep.jobs.push_back(job);
           if (sweep.jobs.size() > kMaxJobs) throw InputError(source + ": more than " + std::to_string(kMaxJobs) + " jobs");
@@ -308,13 +306,7 @@ Scene JobScene(const SweepJob& job) {
   if (Sha256Hex(text) != job.scene_sha256) {
     throw InputError("scene " + job.scene_file.string() + ": changed since the sweep was read");
   }
-  Scene s = ParseScene(text, job.scene_file.string());
-  s.render.frames = job.frames;
-  s.render.width = job.width;
-  s.render.height = job.height;
-  s.render.fps = job.fps;
-  s.lighting.drift_amplitude = job.lighting_drift;
-  s.script.force_scale = job.force_level;
+  const Scene s = ApplyJob(job, ParseScene(text, job.scene_file.string()));
   s.Validate("sweep job " + job.name);
   return s;
 }

@@ -1,5 +1,6 @@
 #include "vision/tracker_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -39,6 +40,74 @@ cv::Rect ParseRect(const std::string& flag, const std::string& text) {
   const cv::Rect r(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
   if (r.width <= 0 || r.height <= 0) throw InputError(flag + " = '" + text + "': width and height must be > 0");
   return r;
+}
+
+namespace {
+
+// Reads each setting present in a JSON object.
+struct JsonSettingReader {
+  const JsonFields& f;
+  void Text(const char* name, std::string& v, const char*) const { f.Read(name, v); }
+  void Choice(const char* name, std::string& v, const std::vector<std::string>& values, const char*) const {
+    if (!f.Has(name)) return;
+    v = f.Get<std::string>(name);
+    if (std::find(values.begin(), values.end(), v) == values.end()) {
+      std::string list;
+      for (size_t i = 0; i < values.size(); ++i) list += (i ? i + 1 == values.size() ? " or " : ", " : "") + values[i];
+      f.Fail(name, f.At(name), list);
+    }
+  }
+  void Number(const char* name, std::optional<double>& v, SettingRange r, const char*) const {
+    if (f.Has(name)) v = f.Number(name, r.min, r.max);
+  }
+  void Integer(const char* name, std::optional<int>& v, SettingRange r, const char*) const {
+    if (f.Has(name)) v = static_cast<int>(f.Integer(name, static_cast<long long>(r.min), static_cast<long long>(r.max)));
+  }
+  void Seed(const char* name, uint64_t& v, const char*) const {
+    if (f.Has(name)) v = static_cast<uint64_t>(f.Integer(name, 0, static_cast<long long>(kSeedRange.max)));
+  }
+};
+
+// Writes each setting given (text not empty, numbers set) into a JSON object.
+struct JsonSettingWriter {
+  nlohmann::json& j;
+  void Text(const char* name, const std::string& v, const char*) const {
+    if (!v.empty()) j[name] = v;
+  }
+  void Choice(const char* name, const std::string& v, const std::vector<std::string>&, const char*) const { j[name] = v; }
+  template <typename T>
+  void Number(const char* name, const std::optional<T>& v, SettingRange, const char*) const {
+    if (v) j[name] = *v;
+  }
+  template <typename T>
+  void Integer(const char* name, const std::optional<T>& v, SettingRange, const char*) const {
+    if (v) j[name] = *v;
+  }
+  void Seed(const char* name, uint64_t v, const char*) const { j[name] = v; }
+};
+
+}  // namespace
+
+void TrackerSettings::Validate(const std::string& source) const {
+  try {
+    MakeParams(*this, std::nullopt);
+  } catch (const InputError& e) {
+    throw InputError(source + ": tracker: " + e.what());
+  }
+}
+
+TrackerSettings TrackerSettingsFromJson(const JsonFields& object) {
+  TrackerSettings s;
+  ForEachSetting(s, JsonSettingReader{object});
+  object.RejectUnknown();
+  s.Validate(object.source());
+  return s;
+}
+
+nlohmann::json TrackerSettingsToJson(const TrackerSettings& settings) {
+  nlohmann::json j = nlohmann::json::object();
+  ForEachSetting(settings, JsonSettingWriter{j});
+  return j;
 }
 
 std::vector<std::string> IgnoredSettings(const TrackerSettings& f, const ContourTrackerParams& params) {

@@ -106,7 +106,7 @@ TEST(CompareCliTest, BadInputIsOneClearLine) {
   WriteFileAtomically(cut, text.substr(0, text.size() / 2));
   const CliRun truncated = Softbench("compare " + cut.string() + out);
   EXPECT_EQ(truncated.exit_code, 2);
-  EXPECT_THAT(truncated.output, StartsWith("error: " + cut.string() + ": not a complete JSON document"));
+  EXPECT_THAT(truncated.output, StartsWith("error: " + cut.string() + ": not valid JSON ("));
   EXPECT_EQ(Lines(truncated.output), 1);
 
   const CliRun scene = Softbench("compare " + orphan.string() + " --scene square_ball" + out);

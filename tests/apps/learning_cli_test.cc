@@ -223,7 +223,7 @@ TEST(LearningCliTest, RejectsTruncatedOtherVersionAndOtherNodeCountModels) {
   const std::string text = ReadFile(TrainedModel());
   WriteFileAtomically(dir / "cut.json.bad", text.substr(0, text.size() - 40));
   EXPECT_THAT(ErrorOf({"predict", (dir / "cut.json.bad").string(), "--p", "1,2,3", "--f", "4,5,6"}),
-              HasSubstr("cut.json.bad: not a complete JSON document (truncated"));
+              HasSubstr("cut.json.bad: not valid JSON ("));
   std::string v2 = text;
   v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 9");
   WriteFileAtomically(dir / "v9.json.bad", v2);

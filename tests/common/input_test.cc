@@ -1,5 +1,5 @@
-// The bounded reading layer: ReadFile (common/input_file.h), ParseJson (common/json_input.h) and the
-// output guard (common/output_guard.h).
+// The bounded reading layer: ReadFile (common/input_file.h), ParseJson (common/json_input.h), the field
+// reader every JSON format uses (common/json_fields.h) and the output guard (common/output_guard.h).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,13 +9,15 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
-#include "common/json_input.h"
+#include "common/json_fields.h"
+#include "common/json_number.h"
 #include "common/output_guard.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 using ::testing::ThrowsMessage;
 
 class InputTest : public ::testing::Test {
@@ -53,8 +55,52 @@ TEST(JsonInputTest, RefusesNestingBeyondTheLimitBeforeBuildingTheValue) {
   // The depth that overflowed the stack, inside an object as a field of the wrong type would be.
   EXPECT_THAT([] { ParseJson("{\"fps\": " + Nested(100000) + "}", "deep.json"); },
               ThrowsMessage<InputError>(HasSubstr("deep.json: JSON nested deeper than 64 levels")));
-  // Syntax errors stay nlohmann's, for each reader to word.
-  EXPECT_THROW(ParseJson("{\"a\": [1, 2", "cut.json"), nlohmann::json::exception);
+  // A syntax error (a file cut short) is an InputError naming the file, in every reader's words.
+  EXPECT_THAT([] { ParseJson("{\"a\": [1, 2", "cut.json"); },
+              ThrowsMessage<InputError>(StartsWith("cut.json: not valid JSON (")));
+}
+
+// One wording for every reader: FILE: NAME = VALUE, expected WHAT; NAME is missing; unknown field NAME.
+TEST(JsonFieldsTest, NamesTheFileAndTheDottedFieldInEveryError) {
+  const nlohmann::json j = ParseJson(R"({"a": {"n": 1.5, "list": [1, "x"], "big": 4294967298, "neg": -1, "extra": 0}, "s": 3})", "f.json");
+  const JsonFields root(j, "f.json");
+  const JsonFields a = root.Child("a");
+  const auto error = [](auto&& read) {
+    try {
+      read();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error([&] { a.Get<int>("n"); }), "f.json: a.n = 1.5, expected an integer");
+  EXPECT_EQ(error([&] { a.Get<int>("big"); }), "f.json: a.big = 4294967298, expected an integer in [-2147483648, 2147483647]");
+  EXPECT_EQ(error([&] { a.Get<uint64_t>("neg"); }), "f.json: a.neg = -1, expected an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(error([&] { a.Get<std::vector<double>>("list"); }), "f.json: a.list[1] = \"x\", expected a number");
+  EXPECT_EQ(error([&] { a.Get<std::array<double, 3>>("list"); }), "f.json: a.list = [1,\"x\"], expected an array of 3 values");
+  EXPECT_EQ(error([&] { a.Get<double>("gone"); }), "f.json: a.gone is missing");
+  EXPECT_EQ(error([&] { a.Number("n", 2, 3); }), "f.json: a.n = 1.5, expected a number in [2, 3]");
+  EXPECT_EQ(error([&] { root.Get<std::string>("s"); }), "f.json: s = 3, expected a string");
+  EXPECT_EQ(error([&] { root.Child("s"); }), "f.json: s = 3, expected a JSON object");
+  EXPECT_EQ(error([&] { JsonFields(nlohmann::json::array(), "g.json"); }), "g.json: the document = [], expected a JSON object");
+  EXPECT_EQ(a.Get<double>("n"), 1.5);
+  EXPECT_EQ(a.Get<int>("absent", 7), 7);
+  int kept = 4;
+  a.Read("absent", kept);
+  EXPECT_EQ(kept, 4);
+  // Only what was asked about is known.
+  EXPECT_EQ(error([&] { a.RejectUnknown(); }), "f.json: unknown field a.extra, expected one of absent, big, gone, list, n, neg");
+}
+
+// NumberOrNull writes an unmeasured figure as null; NumberOrNaN reads it back as NaN.
+TEST(JsonFieldsTest, NullAndNaNAreOneRule) {
+  const nlohmann::json j = {{"measured", NumberOrNull(0.25)}, {"unmeasured", NumberOrNull(std::nan(""))}, {"text", "x"}};
+  EXPECT_TRUE(j["unmeasured"].is_null());
+  const JsonFields f(j, "r.json");
+  EXPECT_EQ(f.NumberOrNaN("measured"), 0.25);
+  EXPECT_TRUE(std::isnan(f.NumberOrNaN("unmeasured")));
+  EXPECT_TRUE(std::isnan(f.NumberOrNaN("absent")));
+  EXPECT_THAT([&] { f.NumberOrNaN("text"); }, ThrowsMessage<InputError>(HasSubstr("r.json: text = \"x\", expected a number or null")));
 }
 
 TEST(JsonInputTest, MessagesShowAShortValue) {

@@ -205,12 +205,12 @@ TEST(DatasetTest, InfoRejectsMistypedAndOutOfRangeFields) {
   const struct {
     std::string json, message;
   } cases[] = {
-      {head + R"("width": 16, "height": 12, "frame_count": 2, "scene": 5})", "d.json: field 'scene' has the wrong type (5)"},
+      {head + R"("width": 16, "height": 12, "frame_count": 2, "scene": 5})", "d.json: scene = 5, expected a string"},
       {head + R"("width": 16, "height": 12, "frame_count": 2, "calibration": [1]})",
-       "d.json: field 'calibration' = [1], expected a JSON object"},
-      {head + R"("width": 1e20, "height": 12, "frame_count": 2})", "d.json: field 'width' = 1e+20, expected an integer"},
-      {head + R"("width": 16.5, "height": 12, "frame_count": 2})", "d.json: field 'width' = 16.5, expected an integer"},
-      {head + R"("width": 16, "height": 12, "frame_count": 2, "seed": -1})", "d.json: field 'seed' = -1, expected an integer in 0.."},
+       "d.json: calibration = [1], expected a JSON object"},
+      {head + R"("width": 1e20, "height": 12, "frame_count": 2})", "d.json: width = 1e+20, expected an integer"},
+      {head + R"("width": 16.5, "height": 12, "frame_count": 2})", "d.json: width = 16.5, expected an integer"},
+      {head + R"("width": 16, "height": 12, "frame_count": 2, "seed": -1})", "d.json: seed = -1, expected an integer in [0, "},
       {head + R"("width": 16, "height": 12, "frame_count": 2000000000})", "frame_count = 2000000000, expected 1..10000000"},
   };
   for (const auto& c : cases) {

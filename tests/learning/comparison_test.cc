@@ -45,7 +45,7 @@ TEST(ComparisonTest, NetworkBeatsNearestNeighbourOnUnseenGrasps) {
   EXPECT_LT(r.network.exact.mean_px, 0.7 * r.nearest_neighbour.exact.mean_px);
   EXPECT_LE(r.interpolation.tracked.mean_px, r.nearest_neighbour.tracked.mean_px);
   EXPECT_LE(r.network.exact.mean_px, r.network.tracked.mean_px + 1e-9);  // polygon ⊇ nodes
-  const nlohmann::json j = nlohmann::json::parse(ComparisonToJson(r));
+  const nlohmann::json j = ComparisonToJson(r);
   EXPECT_TRUE(j["network"]["tracked"]["mean_px"].is_number());
   EXPECT_TRUE(j["nearest_neighbour"]["exact"]["hausdorff_px"].is_number());
   EXPECT_GT(j["network_gain_over_nearest_neighbour"]["exact"].get<double>(), 0.3);
@@ -84,7 +84,7 @@ TEST(ComparisonTest, QueriesWithoutAReferenceAreLeftOutAsNull) {
   EXPECT_EQ(r.tracked_references, 1);
   EXPECT_TRUE(std::isnan(r.network.tracked_per_query[1].mean_px));
   EXPECT_TRUE(std::isnan(r.network.exact.mean_px));
-  const nlohmann::json j = nlohmann::json::parse(ComparisonToJson(r));
+  const nlohmann::json j = ComparisonToJson(r);
   EXPECT_TRUE(j["network"]["exact"]["mean_px"].is_null());
 }
 
@@ -139,7 +139,7 @@ TEST(ComparisonTest, BetweenTwoForcesFindsTheSameFingersPairAndPlacesTheEstimate
     EXPECT_NEAR(c.mean_t, w, 0.1);  // the true contour is linear in F1
     EXPECT_TRUE(c.nearer_closer) << "w = " << w << ": " << c.distance_to_a_px << " px to a, "
                                  << c.distance_to_b_px << " px to b";
-    const auto j = nlohmann::json::parse(BetweenForcesToJson(c));
+    const auto j = BetweenForcesToJson(c);
     EXPECT_EQ(j["moving_nodes"], c.moving_nodes);
     EXPECT_EQ(j["nearer_closer"], true);
   }
@@ -152,7 +152,7 @@ TEST(ComparisonTest, BetweenTwoForcesFindsTheSameFingersPairAndPlacesTheEstimate
   const BetweenForcesCheck none = CheckBetweenTwoForces(f.model, same, 0, 1, 0.25);
   EXPECT_EQ(none.moving_nodes, 0);
   EXPECT_FALSE(none.nearer_closer);
-  EXPECT_TRUE(nlohmann::json::parse(BetweenForcesToJson(none))["mean_t"].is_null());
+  EXPECT_TRUE(BetweenForcesToJson(none)["mean_t"].is_null());
 }
 
 }  // namespace

@@ -89,7 +89,7 @@ TEST(ModelStoreTest, RejectsATruncatedFileNamingIt) {
   const fs::path file = TempDir("truncated") / "cut.json";
   WriteFileAtomically(file, text.substr(0, text.size() / 2));
   EXPECT_THAT([&] { LoadModel(file); },
-              ThrowsMessage<InputError>(StartsWith(file.string() + ": not a complete JSON document (truncated")));
+              ThrowsMessage<InputError>(StartsWith(file.string() + ": not valid JSON (")));
 }
 
 TEST(ModelStoreTest, RejectsAnotherVersion) {
@@ -100,7 +100,7 @@ TEST(ModelStoreTest, RejectsAnotherVersion) {
 TEST(ModelStoreTest, RejectsAnotherFormat) {
   const std::string text = ReplaceOnce(ModelToJson(SmallModel()), "softbench-contour-model", "softbench-dataset");
   EXPECT_THAT(ModelErrorOf(text),
-              HasSubstr("m.json: format = 'softbench-dataset', expected 'softbench-contour-model'"));
+              HasSubstr("m.json: format = \"softbench-dataset\", expected \"softbench-contour-model\""));
 }
 
 TEST(ModelStoreTest, RejectsAModelForAnotherNodeCount) {
@@ -116,14 +116,14 @@ TEST(ModelStoreTest, RejectsAWeightArrayOfTheWrongLengthOrAValueThatIsNotHexFloa
   nlohmann::json j = nlohmann::json::parse(ModelToJson(m));
   j["network"]["w2"].erase(0);
   EXPECT_THAT(ModelErrorOf(j.dump()),
-              HasSubstr("m.json: field 'network.w2' has 143 values, expected 144 (outputs 12 × hidden 12)"));
+              HasSubstr("m.json: network.w2 has 143 values, expected 144 (outputs 12 × hidden 12)"));
   j = nlohmann::json::parse(ModelToJson(m));
   j["network"]["b1"][3] = "0x1.zzp+0";
   EXPECT_THAT(ModelErrorOf(j.dump()),
-              HasSubstr("m.json: field 'network.b1[3]' = \"0x1.zzp+0\", expected a hex-float number"));
+              HasSubstr("m.json: network.b1[3] = \"0x1.zzp+0\", expected a hex-float number"));
   j = nlohmann::json::parse(ModelToJson(m));
   j.erase("normalization");
-  EXPECT_THAT(ModelErrorOf(j.dump()), HasSubstr("m.json: missing field 'normalization'"));
+  EXPECT_THAT(ModelErrorOf(j.dump()), HasSubstr("m.json: normalization is missing"));
 }
 
 TEST(ModelStoreTest, ListsAFolderOneLinePerModelIncludingInvalidOnes) {

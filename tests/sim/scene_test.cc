@@ -110,7 +110,7 @@ TEST(SceneTest, TimeConstantsBelowTwoTimestepsAreRejected) {
 TEST(SceneTest, UnknownFieldsAndWrongTypesAreErrors) {
   EXPECT_THAT(Message(R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04], "colour": [1, 0, 0]}})"),
               HasSubstr("bad.json: unknown field object.colour"));
-  EXPECT_THAT(Message(R"({"render": {"fps": "fast"}})"), HasSubstr("render.fps = \"fast\" has the wrong type"));
+  EXPECT_THAT(Message(R"({"render": {"fps": "fast"}})"), HasSubstr("render.fps = \"fast\", expected a number"));
 }
 
 TEST(SceneTest, ForceScaleIsValidatedAgainstTheJointRange) {

@@ -92,7 +92,7 @@ TEST(SweepTest, MalformedSweepFilesNameTheFileAndField) {
   EXPECT_THAT(LoadError(R"({"scenes": [], "seeds": [1]})"), HasSubstr("scenes = [], expected a non-empty array"));
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1, -2]})"), HasSubstr("seeds[1] = -2, expected an integer >= 0"));
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1, 1]})"), HasSubstr("seeds[1] = 1 is listed twice"));
-  EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": {"first": 1}})"), HasSubstr("seeds = {\"first\":1}, expected"));
+  EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": {"first": 1}})"), HasSubstr("seeds.count is missing"));
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1], "colour": 1})"), HasSubstr("unknown field colour"));
   EXPECT_THAT(LoadError(R"({"scenes": ["round_ball"], "seeds": [1], "size": "160by120"})"),
               HasSubstr("size = \"160by120\", expected \"WIDTHxHEIGHT\""));

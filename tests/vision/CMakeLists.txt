@@ -11,3 +11,4 @@ softbench_add_test(vision_outline_match_test SOURCES outline_match_test.cc LIBS 
 softbench_add_test(vision_node_projection_test SOURCES node_projection_test.cc LIBS softbench::vision)
 softbench_add_test(vision_video_decoder_test SOURCES video_decoder_test.cc LIBS softbench::vision)
 softbench_add_test(vision_evaluation_report_test SOURCES evaluation_report_test.cc LIBS softbench::vision)
+softbench_add_test(vision_tracker_settings_test SOURCES tracker_settings_test.cc LIBS softbench::vision)
