@@ -6,8 +6,7 @@
 //      looked up in the source tree's scenes/, paths relative to the working folder)
 //   1  suite file (experiments/regress_suite.h ParseSuite, `regress`)
 //   2  baseline file (experiments/regress_suite.h ParseBaseline, `regress`), compared with the ci suite
-//   3  common/json_input.h ParseJson itself (a syntax error may end as nlohmann's parse_error, which
-//      every reader words for its file kind)
+//   3  common/json_input.h ParseJson itself (a syntax error is an InputError naming the file)
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -91,13 +90,8 @@ void Baseline(const std::string& text) {
 
 void Json(const std::string& text) {
   softbench::fuzz::AcceptsOrRejectsCleanly("fuzz.json", [&] {
-    json v;
-    try {
-      v = softbench::ParseJson(text, "fuzz.json");
-    } catch (const json::exception&) {
-      return;  // a syntax error or a number too large for a double: each reader words it
-    }
-    softbench::JsonForMessage(v);
+    // A syntax error or a number too large for a double is an InputError like any other rejection.
+    softbench::JsonForMessage(softbench::ParseJson(text, "fuzz.json"));
   });
 }
 
