@@ -17,6 +17,7 @@
 #include "common/atomic_output.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/number_list.h"
 #include "common/output_guard.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
@@ -220,31 +221,6 @@ void DrawPrediction(const PredictFlags& flags, const dataset::DatasetInfo& info,
   std::printf("picture: %s\n", flags.picture.c_str());
 }
 
-// "1200,1300,1250" → three finite numbers, or InputError naming the flag.
-std::vector<double> ParseTriple(const std::string& text, const std::string& flag,
-                                const std::string& meaning) {
-  std::vector<double> values;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const std::string cell = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    char* end = nullptr;
-    const double v = std::strtod(cell.c_str(), &end);
-    if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v)) {
-      throw InputError(flag + " = '" + text + "': '" + cell + "' is not a finite number (expected " +
-                       meaning + ")");
-    }
-    values.push_back(v);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (values.size() != 3) {
-    throw InputError(flag + " = '" + text + "': expected 3 comma-separated values (" + meaning +
-                     "), got " + std::to_string(values.size()));
-  }
-  return values;
-}
-
 // Extrapolation is allowed but worth knowing about: the network was never shown such inputs.
 void WarnOutsideTrainingRange(const ContourModel& model, const Eigen::MatrixXd& inputs) {
   const learning::Normalization& z = model.input_normalization;
@@ -303,8 +279,8 @@ void RunPredict(const PredictFlags& flags) {
     }
     inputs = learning::InputsOf(dataset::ReadSensors(paths.Sensors(), info->frame_count)[*flags.frame]);
   } else if (single) {
-    const std::vector<double> p = ParseTriple(flags.p, "--p", "P1,P2,P3 finger encoder counts");
-    const std::vector<double> f = ParseTriple(flags.f, "--f", "F1,F2,F3 strain counts");
+    const std::vector<double> p = ParseNumberList("--p", flags.p, 3, "P1,P2,P3 finger encoder counts");
+    const std::vector<double> f = ParseNumberList("--f", flags.f, 3, "F1,F2,F3 strain counts");
     inputs.resize(learning::kInputCount, 1);
     inputs << p[0], p[1], p[2], f[0], f[1], f[2];
   } else {

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <memory>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "common/atomic_output.h"
 #include "common/error.h"
 #include "common/gnuplot_plot.h"
+#include "common/number_list.h"
 #include "common/output_guard.h"
 #include "experiments/stress_sweep.h"
 #include "sim/scene.h"
@@ -32,29 +32,9 @@ struct StressFlags {
   bool quiet = false;
 };
 
-std::vector<double> ParseLevels(const std::string& text) {
-  std::vector<double> levels;
-  std::stringstream in(text);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    size_t used = 0;
-    double v = NAN;
-    try {
-      v = std::stod(cell, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != cell.size() || !std::isfinite(v)) {
-      throw InputError("--levels = '" + text + "': '" + cell + "' is not a finite number");
-    }
-    levels.push_back(v);
-  }
-  return levels;
-}
-
 void RunStressCommand(StressFlags flags) {
   experiments::StressOptions& o = flags.options;
-  o.levels = ParseLevels(flags.levels);
+  o.levels = ParseNumberList("--levels", flags.levels, "the levels of the axis");
   std::smatch m;
   if (!std::regex_match(flags.size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
     throw InputError("--size " + flags.size + ": expected WIDTHxHEIGHT, e.g. 320x240");

@@ -1,44 +1,31 @@
 // The vision subcommands: `track` (segment and follow an object's contour through a recording) and
 // `eval` (the paper's Tables II and III on a dataset with exact ground truth). A thin layer over
 // vision/: it reads files, calls the library, prints results. Bad input throws InputError (exit 2).
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands.h"
 #include "apps/stop_signal.h"
 #include "apps/vision_options.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
-#include "common/json_number.h"
 #include "common/output_guard.h"
-#include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "vision/contour_tracker.h"
 #include "vision/dataset_evaluation.h"
 #include "vision/evaluation_report.h"
 #include "vision/frame_source.h"
-#include "vision/hsv_threshold.h"
-#include "vision/metrics.h"
-#include "vision/overlay.h"
 #include "vision/track_recording.h"
 
 namespace softbench::apps {
 namespace {
 namespace fs = std::filesystem;
-using dataset::TrackStatus;
-using vision::ContourTracker;
 using vision::ContourTrackerParams;
-using vision::MsPerFrame;
 
 struct TrackFlags {
   std::string input;
@@ -60,8 +47,6 @@ struct EvalFlags {
   int frames = 0;
   vision::TrackerSettings vision;
 };
-
-
 
 // ---------------------------------------------------------------------------------------------
 // track
@@ -104,80 +89,11 @@ void RunTrack(const TrackFlags& flags) {
                  flags.input.c_str(), vision::GapText(g).c_str(), out.string().c_str());
   }
 
-  const vision::TrackerTimes& t = result.times;
-  const int node_count = result.track.node_count, contour_node_count = result.contour_node_count;
-  std::printf("%s: %ld frames, %d nodes (%d on the contour, %d grid), method %s\n", out.string().c_str(), t.frames,
-              node_count, contour_node_count, node_count - contour_node_count,
-              flags.method.c_str());
-  std::printf("object colour O_c: %s\n", vision::ToString(result.color).c_str());
-  std::printf("frames: %ld fitted (%ld of them back in the first frame's outline: nodes realigned), "
-              "%ld held (no motion), %ld lost\n",
-              t.fitted, t.realigned, t.held, t.lost);
-  const long moved = std::max<long>(1, t.fitted + t.lost - 1);
-  std::printf("time: first frame %.2f ms (colour GNG %.2f, contour GNG %.2f); per motion frame: threshold %.3f, "
-              "median %.3f, edges %.3f, fit %.3f ms; motion test %.3f ms/frame\n",
-              1e3 * t.first_frame_s, 1e3 * t.color_gng_s, 1e3 * t.contour_gng_s,
-              MsPerFrame(t.segmentation.threshold_s, moved), MsPerFrame(t.segmentation.median_s, moved),
-              MsPerFrame(t.segmentation.edges_s, moved), MsPerFrame(t.fit_s, moved),
-              MsPerFrame(t.motion_s, std::max<long>(1, t.frames - 1)));
+  std::fputs(vision::TrackSummary(result, out.string(), flags.method).c_str(), stdout);
 }
 
 // ---------------------------------------------------------------------------------------------
 // eval
-
-// The table of the paper's Tables II and III on stdout: E of both segmentations, Hausdorff, times,
-// lost frames and swaps of both trackers, per-marker error.
-void PrintEvaluation(const vision::DatasetEvaluation& ev, const fs::path& root) {
-  const dataset::DatasetInfo& info = ev.info;
-  const bool given_track = ev.given_track;
-  const int frames = ev.frames;
-  const vision::TrackingScore& ng_stats = ev.ng;
-  const vision::TrackingScore cv_stats = ev.chan_vese ? *ev.chan_vese : vision::TrackingScore{};
-  const bool chan_vese = ev.chan_vese.has_value();
-  const vision::TrackerTimes& nt = ev.ng_times;
-  const double ratio = vision::FitTimeRatio(ev);
-  std::printf("%s (%s), %d frames, %dx%d\n", info.object.c_str(), root.filename().string().c_str(), frames, info.width,
-              info.height);
-  std::printf("  segmentation error E (eq. 1)      proposed %.5f   classical HSV %.5f\n", ev.e_proposed,
-              ev.e_classical);
-  std::printf("  %-32s %12s %12s\n", "tracking", "NG", "Chan-Vese");
-  // "-" where nothing was measured (Chan-Vese not run, or every frame lost), never "nan".
-  auto cell = [](double v, int decimals) {
-    char text[32] = "-";
-    if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return std::string(text);
-  };
-  auto cvnum = [&](double v) { return chan_vese ? v : NAN; };
-  auto row = [&](const char* name, double ng, double cv, int decimals) {
-    std::printf("  %-32s %12s %12s\n", name, cell(ng, decimals).c_str(), cell(cvnum(cv), decimals).c_str());
-  };
-  const bool ng_measured = ng_stats.measured > 0, cv_measured = cv_stats.measured > 0;
-  row("mean Hausdorff (px)", ng_stats.Mean(), cv_stats.Mean(), 3);
-  row("max Hausdorff (px)", ng_measured ? ng_stats.hausdorff_max : NAN, cv_measured ? cv_stats.hausdorff_max : NAN, 3);
-  row("mean Hausdorff / diameter", ng_stats.MeanNorm(), cv_stats.MeanNorm(), 4);
-  if (!given_track) {
-    const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
-    const vision::TrackerTimes& ct = ev.chan_vese_times;
-    const double cv_fit = chan_vese ? MsPerFrame(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
-    const std::string times_ratio = std::isfinite(ratio) ? "   (Chan-Vese / NG " + cell(ratio, 1) + "x)" : "";
-    std::printf("  %-32s %12s %12s%s\n", "fit time per motion frame (ms)", cell(MsPerFrame(nt.fit_s, moved), 4).c_str(),
-                cell(cv_fit, 4).c_str(), times_ratio.c_str());
-    std::printf("  %-32s %12.4f\n", "NG pipeline per frame (ms)",
-                vision::TrackerTimesToJson(nt)["per_frame_ms"].get<double>());
-  }
-  std::printf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);
-  std::printf("  %-32s %12ld\n", "frames with node order swaps", ng_stats.swap_frames);
-  if (ev.markers) {
-    const vision::MarkerScore& m = *ev.markers;
-    std::printf("  per-marker error (px)            mean %.3f, first %d frames %.3f, last %d %.3f (drift %+.3f); "
-                "without the frame-0 offset %.3f\n",
-                m.mean_px, m.window_frames, m.first_window_px, m.window_frames, m.last_window_px,
-                m.last_window_px - m.first_window_px, m.displacement_mean_px);
-  }
-  if (ev.grid) {
-    std::printf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px, ev.grid->pairs);
-  }
-}
 
 void RunEval(const EvalFlags& flags) {
   const fs::path root = flags.dataset;
@@ -219,7 +135,7 @@ void RunEval(const EvalFlags& flags) {
   const vision::DatasetEvaluation ev = vision::EvaluateDataset(root, options);
   for (const std::string& w : ev.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   if (overlay) overlay->Commit();
-  PrintEvaluation(ev, root);
+  std::fputs(vision::EvaluationTable(ev, root.filename().string()).c_str(), stdout);
   if (!flags.json.empty()) {
     const std::string source = ev.given_track ? flags.track : std::string("softbench ng tracker");
     WriteFileAtomically(flags.json, vision::EvaluationToJson(ev, root.string(), source).dump(2) + "\n");

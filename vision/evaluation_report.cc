@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/printf.h>
+
 #include "common/json_number.h"
 
 namespace softbench::vision {
@@ -110,6 +112,81 @@ std::string PerFrameCsv(const DatasetEvaluation& ev) {
 double FitTimeRatio(const DatasetEvaluation& ev) {
   if (!ev.chan_vese || ev.given_track || !(ev.ng_times.fit_s > 0)) return NAN;
   return ev.chan_vese_times.fit_s / ev.ng_times.fit_s;
+}
+
+std::string EvaluationTable(const DatasetEvaluation& ev, const std::string& dataset_name) {
+  std::string text;
+  const dataset::DatasetInfo& info = ev.info;
+  const bool given_track = ev.given_track;
+  const int frames = ev.frames;
+  const TrackingScore& ng_stats = ev.ng;
+  const TrackingScore cv_stats = ev.chan_vese ? *ev.chan_vese : TrackingScore{};
+  const bool chan_vese = ev.chan_vese.has_value();
+  const TrackerTimes& nt = ev.ng_times;
+  const double ratio = FitTimeRatio(ev);
+  text += fmt::sprintf("%s (%s), %d frames, %dx%d\n", info.object.c_str(), dataset_name.c_str(), frames, info.width,
+                       info.height);
+  text += fmt::sprintf("  segmentation error E (eq. 1)      proposed %.5f   classical HSV %.5f\n", ev.e_proposed,
+                       ev.e_classical);
+  text += fmt::sprintf("  %-32s %12s %12s\n", "tracking", "NG", "Chan-Vese");
+  // "-" where nothing was measured (Chan-Vese not run, or every frame lost), never "nan".
+  auto cell = [](double v, int decimals) {
+    return std::isfinite(v) ? fmt::sprintf("%.*f", decimals, v) : std::string("-");
+  };
+  auto cvnum = [&](double v) { return chan_vese ? v : NAN; };
+  auto row = [&](const char* name, double ng, double cv, int decimals) {
+    text += fmt::sprintf("  %-32s %12s %12s\n", name, cell(ng, decimals).c_str(), cell(cvnum(cv), decimals).c_str());
+  };
+  const bool ng_measured = ng_stats.measured > 0, cv_measured = cv_stats.measured > 0;
+  row("mean Hausdorff (px)", ng_stats.Mean(), cv_stats.Mean(), 3);
+  row("max Hausdorff (px)", ng_measured ? ng_stats.hausdorff_max : NAN, cv_measured ? cv_stats.hausdorff_max : NAN, 3);
+  row("mean Hausdorff / diameter", ng_stats.MeanNorm(), cv_stats.MeanNorm(), 4);
+  if (!given_track) {
+    const long moved = std::max<long>(1, nt.fitted + nt.lost - 1);
+    const TrackerTimes& ct = ev.chan_vese_times;
+    const double cv_fit = chan_vese ? MsPerFrame(ct.fit_s, std::max<long>(1, ct.fitted + ct.lost - 1)) : NAN;
+    const std::string times_ratio = std::isfinite(ratio) ? "   (Chan-Vese / NG " + cell(ratio, 1) + "x)" : "";
+    text += fmt::sprintf("  %-32s %12s %12s%s\n", "fit time per motion frame (ms)",
+                         cell(MsPerFrame(nt.fit_s, moved), 4).c_str(), cell(cv_fit, 4).c_str(), times_ratio.c_str());
+    text += fmt::sprintf("  %-32s %12.4f\n", "NG pipeline per frame (ms)",
+                         TrackerTimesToJson(nt)["per_frame_ms"].get<double>());
+  }
+  text += fmt::sprintf("  %-32s %12ld %12ld\n", "lost frames", ng_stats.lost, chan_vese ? cv_stats.lost : 0L);
+  text += fmt::sprintf("  %-32s %12ld\n", "frames with node order swaps", ng_stats.swap_frames);
+  if (ev.markers) {
+    const MarkerScore& m = *ev.markers;
+    text += fmt::sprintf(
+        "  per-marker error (px)            mean %.3f, first %d frames %.3f, last %d %.3f (drift %+.3f); "
+        "without the frame-0 offset %.3f\n",
+        m.mean_px, m.window_frames, m.first_window_px, m.window_frames, m.last_window_px,
+        m.last_window_px - m.first_window_px, m.displacement_mean_px);
+  }
+  if (ev.grid) {
+    text += fmt::sprintf("  per-grid-point error (px)        mean %.3f (%d grid nodes)\n", ev.grid->mean_px,
+                         ev.grid->pairs);
+  }
+  return text;
+}
+
+std::string TrackSummary(const RecordingTrack& result, const std::string& track_file, const std::string& method) {
+  std::string text;
+  const TrackerTimes& t = result.times;
+  const int node_count = result.track.node_count, contour_node_count = result.contour_node_count;
+  text += fmt::sprintf("%s: %ld frames, %d nodes (%d on the contour, %d grid), method %s\n", track_file.c_str(),
+                       t.frames, node_count, contour_node_count, node_count - contour_node_count, method.c_str());
+  text += fmt::sprintf("object colour O_c: %s\n", ToString(result.color).c_str());
+  text += fmt::sprintf(
+      "frames: %ld fitted (%ld of them back in the first frame's outline: nodes realigned), "
+      "%ld held (no motion), %ld lost\n",
+      t.fitted, t.realigned, t.held, t.lost);
+  const long moved = std::max<long>(1, t.fitted + t.lost - 1);
+  text += fmt::sprintf(
+      "time: first frame %.2f ms (colour GNG %.2f, contour GNG %.2f); per motion frame: threshold %.3f, "
+      "median %.3f, edges %.3f, fit %.3f ms; motion test %.3f ms/frame\n",
+      1e3 * t.first_frame_s, 1e3 * t.color_gng_s, 1e3 * t.contour_gng_s, MsPerFrame(t.segmentation.threshold_s, moved),
+      MsPerFrame(t.segmentation.median_s, moved), MsPerFrame(t.segmentation.edges_s, moved), MsPerFrame(t.fit_s, moved),
+      MsPerFrame(t.motion_s, std::max<long>(1, t.frames - 1)));
+  return text;
 }
 
 }  // namespace softbench::vision

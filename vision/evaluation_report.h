@@ -1,5 +1,5 @@
 #pragma once
-// What `eval` writes of a DatasetEvaluation: the JSON report (the paper's Tables II and III:
+// What `eval` and `track` report: the JSON report (the paper's Tables II and III:
 // segmentation error E, Hausdorff of both trackers, their times, per-marker error) and the per-frame
 // CSV (docs/vision.md, "eval").
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "vision/contour_tracker.h"
 #include "vision/dataset_evaluation.h"
+#include "vision/track_recording.h"
 
 namespace softbench::vision {
 
@@ -30,5 +31,13 @@ double FitTimeRatio(const DatasetEvaluation& evaluation);
 // One row per frame evaluated: frame, exact and tracked parts, the Hausdorff of NG, Chan-Vese and the
 // segmentation alone, node order swaps, per-marker mean; empty cells where nothing was measured.
 std::string PerFrameCsv(const DatasetEvaluation& evaluation);
+
+// The table `eval` prints (the paper's Tables II and III): E of both segmentations, Hausdorff, times,
+// lost frames and swaps of both trackers, per-marker and per-grid-point error; "-" where nothing was
+// measured, never "nan".
+std::string EvaluationTable(const DatasetEvaluation& evaluation, const std::string& dataset_name);
+
+// What `track` prints after writing `track_file`: frames and nodes, O_c, frame counts, stage times.
+std::string TrackSummary(const RecordingTrack& result, const std::string& track_file, const std::string& method);
 
 }  // namespace softbench::vision

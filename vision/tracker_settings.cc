@@ -2,41 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/error.h"
+#include "common/number_list.h"
 #include "vision/hsv_threshold.h"
 
 namespace softbench::vision {
 
 namespace fs = std::filesystem;
 
-std::vector<double> ParseNumbers(const std::string& flag, const std::string& text, size_t count,
-                                 const char* meaning) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    try {
-      size_t used = 0;
-      const double d = std::stod(cell, &used);
-      if (used != cell.size() || !std::isfinite(d)) throw std::invalid_argument(cell);
-      v.push_back(d);
-    } catch (const std::exception&) {
-      throw InputError(flag + " = '" + text + "': '" + cell + "' is not a finite number (expected " + meaning + ")");
-    }
-  }
-  if (v.size() != count) {
-    throw InputError(flag + " = '" + text + "': expected " + std::to_string(count) + " comma-separated values (" +
-                     meaning + ")");
-  }
-  return v;
-}
-
 cv::Rect ParseRect(const std::string& flag, const std::string& text) {
-  const auto v = ParseNumbers(flag, text, 4, "x,y,width,height in pixels");
+  const auto v = ParseNumberList(flag, text, 4, "x,y,width,height in pixels");
   const cv::Rect r(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
   if (r.width <= 0 || r.height <= 0) throw InputError(flag + " = '" + text + "': width and height must be > 0");
   return r;
@@ -124,7 +102,7 @@ ContourTrackerParams MakeParams(const TrackerSettings& f, const std::optional<da
   ContourTrackerParams p;
   if (!f.roi.empty()) p.segmentation.roi = ParseRect("--roi", f.roi);
   if (!f.tolerance.empty()) {
-    const auto t = ParseNumbers("--tolerance", f.tolerance, 3, "h,s,v half-widths in [0,1]");
+    const auto t = ParseNumberList("--tolerance", f.tolerance, 3, "h,s,v half-widths in [0,1]");
     p.segmentation.tolerance = {t[0], t[1], t[2]};
   }
   bool grid = false;

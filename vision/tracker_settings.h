@@ -111,9 +111,6 @@ void ForEachSetting(Settings& s, Visitor&& visit) {
 TrackerSettings TrackerSettingsFromJson(const JsonFields& object);
 nlohmann::json TrackerSettingsToJson(const TrackerSettings& settings);
 
-// "a,b,c,d" -> `count` finite numbers, or InputError naming the flag and `meaning`.
-std::vector<double> ParseNumbers(const std::string& flag, const std::string& text, size_t count,
-                                 const char* meaning);
 // "x,y,w,h" -> a rectangle with positive width and height, or InputError naming the flag.
 cv::Rect ParseRect(const std::string& flag, const std::string& text);
 
