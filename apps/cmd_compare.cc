@@ -143,7 +143,7 @@ void RunCompare(const CompareFlags& flags) {
   options.other_outputs = {{"--json", flags.json}, {"--picture", flags.picture}};
 
   experiments::CompareRun run = experiments::PlanCompareRun(options);
-  for (const std::string& warning : run.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  PrintWarnings(run.warnings);
   experiments::SimulateCompareRun(options, &run);
   const dataset::DatasetInfo& trained = run.sets.info;
   const std::string took =

@@ -2,9 +2,10 @@
 // softbench sweep-merge: check a sweep's datasets and index them (docs/sweeps.md).
 #include <cstdio>
 #include <optional>
-#include <regex>
+#include <tuple>
 
 #include "apps/commands.h"
+#include "apps/flag_checks.h"
 #include "apps/stop_signal.h"
 #include "common/atomic_output.h"
 #include "common/error.h"
@@ -22,22 +23,11 @@ struct GenerateArgs {
   std::string scene = sim::kDefaultScene;
   std::string scenes_dir = sim::DefaultScenesDir().string();
   std::string out;
-  // Overrides of the scene's values when given; each is validated with the scene (Scene::Validate).
-  std::optional<int> frames;
+  sim::SceneOverrides overrides;  // each validated with the scene (Scene::Validate)
   std::string size;
-  std::optional<double> fps;
   uint64_t seed = 1;
   bool force = false;
   bool resume = false;
-  std::optional<double> lighting_drift;
-  std::optional<double> background_change_s;
-  std::optional<double> sensor_noise;
-  std::optional<double> force_level;  // script.force_scale
-  std::string camera_model;            // preset of scene.camera_model
-  std::optional<double> camera_noise;  // camera_model.read_noise
-  std::optional<double> camera_blur;   // camera_model.blur_px
-  std::optional<int> camera_jpeg;      // camera_model.jpeg_quality
-  bool clutter = false;                // sim::AddClutter
   std::string sweep;
   std::string shard;
   bool quiet = false;
@@ -59,28 +49,9 @@ void RunOne(const GenerateArgs& a, const std::string& resume_command) {
   const std::string scene_text = ReadFile(scene_file, kMaxJsonFileBytes);
   sim::Scene scene = sim::ParseScene(scene_text, scene_file.string());
   // Command-line overrides, validated together with the scene.
-  if (a.frames) scene.render.frames = *a.frames;
-  if (a.fps) scene.render.fps = *a.fps;
-  if (!a.size.empty()) {
-    std::smatch m;
-    if (!std::regex_match(a.size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
-      throw InputError("--size " + a.size + ": expected WIDTHxHEIGHT, e.g. 320x240");
-    }
-    scene.render.width = std::stoi(m[1]);
-    scene.render.height = std::stoi(m[2]);
-  }
-  if (a.lighting_drift) scene.lighting.drift_amplitude = *a.lighting_drift;
-  if (a.background_change_s) {
-    scene.background.change = true;
-    scene.background.change_start_s = *a.background_change_s;
-  }
-  if (a.sensor_noise) scene.sensors.strain_noise_counts = *a.sensor_noise;
-  if (a.force_level) scene.script.force_scale = *a.force_level;
-  if (!a.camera_model.empty()) scene.camera_model = sim::CameraModelPreset(a.camera_model, "--camera-model");
-  if (a.camera_noise) scene.camera_model.read_noise = *a.camera_noise;
-  if (a.camera_blur) scene.camera_model.blur_px = *a.camera_blur;
-  if (a.camera_jpeg) scene.camera_model.jpeg_quality = *a.camera_jpeg;
-  if (a.clutter) sim::AddClutter(&scene);
+  sim::SceneOverrides overrides = a.overrides;
+  if (!a.size.empty()) std::tie(overrides.width, overrides.height) = ParseSizeFlag(a.size);
+  scene = overrides.ApplyTo(scene);
   scene.Validate("scene " + scene.name + " with command-line options");
 
   sim::GenerateOptions options;
@@ -160,27 +131,27 @@ void AddGenerateCommand(CLI::App& app) {
   CLI::Option* scene = cmd->add_option("--scene", a->scene, "Scene name (see `softbench scenes`) or path to a scene .json")->capture_default_str();
   cmd->add_option("--scenes-dir", a->scenes_dir, "Folder of named scenes")->capture_default_str();
   cmd->add_option("--out", a->out, "Dataset folder to write (default: out/SCENE); with --sweep, the sweep folder");
-  CLI::Option* frames = cmd->add_option("--frames", a->frames, "Sequence length in frames (default: the scene's)");
+  CLI::Option* frames = cmd->add_option("--frames", a->overrides.frames, "Sequence length in frames (default: the scene's)");
   CLI::Option* size = cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT, up to 640x480 (default: the scene's)");
-  CLI::Option* fps = cmd->add_option("--fps", a->fps, "Camera frames per second (default: the scene's)");
+  CLI::Option* fps = cmd->add_option("--fps", a->overrides.fps, "Camera frames per second (default: the scene's)");
   CLI::Option* seed = cmd->add_option("--seed", a->seed, "Seed of sensor noise and of the per-cycle force variation")->capture_default_str();
   cmd->add_flag("--force", a->force, "Replace an existing non-empty output folder");
   cmd->add_flag("--resume", a->resume,
                 "Continue an interrupted run of the same options (byte-identical to an uninterrupted one); "
                 "a complete dataset of them is left as is. With --sweep: skip complete jobs, continue interrupted ones");
-  CLI::Option* drift = cmd->add_option("--lighting-drift", a->lighting_drift, "Relative amplitude of a smooth lighting drift, 0..0.5");
-  CLI::Option* bg = cmd->add_option("--background-change", a->background_change_s, "Time (s) at which the background colour starts to change");
-  CLI::Option* noise = cmd->add_option("--sensor-noise", a->sensor_noise, "Strain-gauge noise, standard deviation in counts");
-  CLI::Option* force_level = cmd->add_option("--force-level", a->force_level,
+  CLI::Option* drift = cmd->add_option("--lighting-drift", a->overrides.lighting_drift, "Relative amplitude of a smooth lighting drift, 0..0.5");
+  CLI::Option* bg = cmd->add_option("--background-change", a->overrides.background_change_s, "Time (s) at which the background colour starts to change");
+  CLI::Option* noise = cmd->add_option("--sensor-noise", a->overrides.sensor_noise, "Strain-gauge noise, standard deviation in counts");
+  CLI::Option* force_level = cmd->add_option("--force-level", a->overrides.force_level,
                                              "Force level: multiplies every squeeze's depth (script.force_scale, in (0, 2])");
-  CLI::Option* camera = cmd->add_option("--camera-model", a->camera_model,
+  CLI::Option* camera = cmd->add_option("--camera-model", a->overrides.camera_model,
                                         "Camera effects on the frames (truth stays exact): ideal, flea2-like, webcam-like "
                                         "(docs/scenes.md, Camera model)");
-  CLI::Option* camera_noise = cmd->add_option("--camera-noise", a->camera_noise,
+  CLI::Option* camera_noise = cmd->add_option("--camera-noise", a->overrides.camera_noise,
                                               "Camera read noise, standard deviation in grey levels (0..64)");
-  CLI::Option* camera_blur = cmd->add_option("--camera-blur", a->camera_blur, "Camera defocus blur, Gaussian sigma in px (0..10)");
-  CLI::Option* camera_jpeg = cmd->add_option("--camera-jpeg", a->camera_jpeg, "Frames pass through JPEG at this quality (1..100; 0 = lossless)");
-  CLI::Option* clutter = cmd->add_flag("--clutter", a->clutter,
+  CLI::Option* camera_blur = cmd->add_option("--camera-blur", a->overrides.camera_blur, "Camera defocus blur, Gaussian sigma in px (0..10)");
+  CLI::Option* camera_jpeg = cmd->add_option("--camera-jpeg", a->overrides.camera_jpeg, "Frames pass through JPEG at this quality (1..100; 0 = lossless)");
+  CLI::Option* clutter = cmd->add_flag("--clutter", a->overrides.clutter,
                                        "A cloth-textured table and four distractors in the frame's corners (one of a "
                                        "colour near the object's)");
   CLI::Option* sweep = cmd->add_option("--sweep", a->sweep, "Sweep file (JSON, docs/sweeps.md): run its jobs into the --out folder");

@@ -26,6 +26,7 @@
 #include "learning/contour_metrics.h"
 #include "learning/contour_model.h"
 #include "learning/model_store.h"
+#include "learning/prediction_io.h"
 #include "learning/samples.h"
 #include "learning/training_data.h"
 #include "report/overlay_image.h"
@@ -130,7 +131,7 @@ void RunTrain(const TrainFlags& flags) {
   };
   learning::TrainOutcome outcome = learning::TrainContourModel(train, test, options, monitor);
   bar.Finish("mse train " + Sci(outcome.scg.train_error) + " test " + Sci(outcome.scg.test_error));
-  for (const std::string& w : outcome.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  PrintWarnings(outcome.warnings);
 
   ContourModel& model = outcome.model;
   model.object = info.object;
@@ -221,27 +222,6 @@ void DrawPrediction(const PredictFlags& flags, const dataset::DatasetInfo& info,
   std::printf("picture: %s\n", flags.picture.c_str());
 }
 
-// Extrapolation is allowed but worth knowing about: the network was never shown such inputs.
-void WarnOutsideTrainingRange(const ContourModel& model, const Eigen::MatrixXd& inputs) {
-  const learning::Normalization& z = model.input_normalization;
-  for (int v = 0; v < z.size(); ++v) {
-    const double lo = inputs.row(v).minCoeff(), hi = inputs.row(v).maxCoeff();
-    const double n_lo = (lo - z.lower[v]) / z.span[v], n_hi = (hi - z.lower[v]) / z.span[v];
-    if (n_lo < -0.1 || n_hi > 1.1) {
-      std::fprintf(stderr, "warning: %s in [%s, %s] reaches beyond the training range [%s, %s]\n",
-                   z.names[v].c_str(), FormatCsvNumber(lo).c_str(), FormatCsvNumber(hi).c_str(),
-                   FormatCsvNumber(z.lower[v]).c_str(), FormatCsvNumber(z.lower[v] + z.span[v]).c_str());
-    }
-  }
-}
-
-// The frame column of a --csv row: a whole number an int holds (1e30 would not convert).
-int FrameNumber(double v, const std::string& source, size_t row) {
-  if (v >= 0 && v <= 1e9 && v == std::floor(v)) return static_cast<int>(v);
-  throw InputError(source + " line " + std::to_string(row + 2) + ": frame = " + FormatCsvNumber(v) +
-                   ", expected an integer in 0..1000000000");
-}
-
 void RunPredict(const PredictFlags& flags) {
   const bool from_dataset = !flags.dataset.empty();
   const bool single = !flags.p.empty() || !flags.f.empty() || from_dataset;
@@ -284,35 +264,15 @@ void RunPredict(const PredictFlags& flags) {
     inputs.resize(learning::kInputCount, 1);
     inputs << p[0], p[1], p[2], f[0], f[1], f[2];
   } else {
-    const CsvTable table = ReadCsv(flags.csv, {"p1", "p2", "p3", "f1", "f2", "f3"});
-    int frame_column = -1;
-    for (size_t c = 0; c < table.columns.size(); ++c) {
-      if (table.columns[c] == "frame") frame_column = static_cast<int>(c);
-    }
-    if (table.rows.empty()) throw InputError(flags.csv + ": no data rows");
-    inputs.resize(learning::kInputCount, static_cast<Eigen::Index>(table.rows.size()));
-    for (size_t r = 0; r < table.rows.size(); ++r) {
-      for (int v = 0; v < learning::kInputCount; ++v) {
-        inputs(v, r) = table.rows[r][table.Column(learning::kInputNames[v], flags.csv)];
-      }
-      frames.push_back(frame_column >= 0 ? FrameNumber(table.rows[r][frame_column], flags.csv, r)
-                                         : static_cast<int>(r));
-    }
+    learning::SensorReadings readings = learning::ReadSensorReadingsCsv(flags.csv);
+    inputs = std::move(readings.inputs);
+    frames = std::move(readings.frames);
   }
 
   const ContourModel model = learning::LoadModel(flags.model, flags.nodes.value_or(-1));
-  WarnOutsideTrainingRange(model, inputs);
+  PrintWarnings(learning::OutsideTrainingRange(model, inputs));
   const Eigen::MatrixXd contours = model.Predict(inputs);
-
-  // One contour: node,x,y. Many rows: frame,node,x,y (the layout of track.csv).
-  std::string text = single ? "node,x,y\n" : "frame,node,x,y\n";
-  for (Eigen::Index c = 0; c < contours.cols(); ++c) {
-    for (int k = 0; k < model.node_count; ++k) {
-      if (!single) text += std::to_string(frames[c]) + ",";
-      text += std::to_string(k) + "," + FormatCsvNumber(contours(2 * k, c)) + "," +
-              FormatCsvNumber(contours(2 * k + 1, c)) + "\n";
-    }
-  }
+  const std::string text = learning::PredictionCsv(contours, model.node_count, single ? nullptr : &frames);
   if (!flags.picture.empty()) DrawPrediction(flags, *info, learning::ContourColumn(contours, 0));
   if (flags.out.empty()) {
     if (!flags.picture.empty()) return;  // the picture was asked for, not the numbers on the terminal

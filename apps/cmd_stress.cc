@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <regex>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -35,12 +35,7 @@ struct StressFlags {
 void RunStressCommand(StressFlags flags) {
   experiments::StressOptions& o = flags.options;
   o.levels = ParseNumberList("--levels", flags.levels, "the levels of the axis");
-  std::smatch m;
-  if (!std::regex_match(flags.size, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
-    throw InputError("--size " + flags.size + ": expected WIDTHxHEIGHT, e.g. 320x240");
-  }
-  o.width = std::stoi(m[1]);
-  o.height = std::stoi(m[2]);
+  std::tie(o.width, o.height) = ParseSizeFlag(flags.size);
   o.chan_vese = !flags.no_chan_vese;
   o.progress = !flags.quiet;
   o.say = [](const std::string& line) {

@@ -55,9 +55,7 @@ void RunTrack(const TrackFlags& flags) {
   vision::FrameSource source(flags.input, vision::FrameSourceOptions{flags.allow_gaps});
   const bool is_dataset = source.kind() == vision::InputKind::kDataset;
   ContourTrackerParams params = vision::MakeParams(flags.vision, source.info());
-  for (const std::string& w : vision::IgnoredSettings(flags.vision, params)) {
-    std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  PrintWarnings(vision::IgnoredSettings(flags.vision, params));
   if (flags.method == "chan-vese") params.method = vision::TrackMethod::kChanVese;
   const fs::path out = !flags.out.empty() ? fs::path(flags.out)
                        : is_dataset       ? fs::path(flags.input) / "track.csv"
@@ -107,9 +105,7 @@ void RunEval(const EvalFlags& flags) {
   }
   vision::EvaluationOptions options;
   options.params = vision::MakeParams(flags.vision, info_of_root);
-  for (const std::string& w : vision::IgnoredSettings(flags.vision, options.params)) {
-    std::fprintf(stderr, "warning: %s\n", w.c_str());
-  }
+  PrintWarnings(vision::IgnoredSettings(flags.vision, options.params));
   options.frames = flags.frames;
   options.contour_nodes = flags.contour_nodes;
   options.chan_vese = !flags.no_chan_vese;
@@ -133,7 +129,7 @@ void RunEval(const EvalFlags& flags) {
     options.overlay_dir = overlay->staging();
   }
   const vision::DatasetEvaluation ev = vision::EvaluateDataset(root, options);
-  for (const std::string& w : ev.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  PrintWarnings(ev.warnings);
   if (overlay) overlay->Commit();
   std::fputs(vision::EvaluationTable(ev, root.filename().string()).c_str(), stdout);
   if (!flags.json.empty()) {

@@ -1,9 +1,18 @@
 #pragma once
 // Each subcommand of the `softbench` program registers itself here: a thin layer that parses flags and
 // calls library code. A command reports bad input by throwing softbench::InputError (exit code 2).
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace softbench::apps {
+
+// Each on its own line on stderr: "warning: ...".
+inline void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
 
 void AddScenesCommand(CLI::App& app);    // apps/cmd_scenes.cc
 void AddGenerateCommand(CLI::App& app);  // apps/cmd_generate.cc: generate (one scene or a sweep's shard)

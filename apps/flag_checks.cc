@@ -5,6 +5,8 @@
 #include <string>
 
 #include "common/csv.h"
+#include "common/error.h"
+#include "common/number_list.h"
 
 namespace softbench::apps {
 
@@ -19,6 +21,11 @@ CLI::Validator FiniteIn(double min, double max) {
         return "value " + text + ", expected a finite number in " + range;
       },
       "NUMBER in " + range);
+}
+
+std::pair<int, int> ParseSizeFlag(const std::string& text) {
+  if (const auto size = ParseWidthHeight(text)) return *size;
+  throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 320x240");
 }
 
 }  // namespace softbench::apps

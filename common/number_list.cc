@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <regex>
 
 #include "common/error.h"
 
@@ -33,6 +34,12 @@ std::vector<double> ParseNumberList(const std::string& flag, const std::string& 
                      meaning + "), got " + std::to_string(values.size()));
   }
   return values;
+}
+
+std::optional<std::pair<int, int>> ParseWidthHeight(const std::string& text) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) return std::nullopt;
+  return std::make_pair(std::stoi(m[1]), std::stoi(m[2]));
 }
 
 }  // namespace softbench

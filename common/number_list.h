@@ -1,6 +1,9 @@
 #pragma once
-// A flag's comma-separated numbers ("0.06,0.40,0.30", "1200,1300,1250").
+// Numbers as users type them: a flag's comma-separated numbers ("0.06,0.40,0.30") and frame sizes
+// ("160x120").
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace softbench {
@@ -11,5 +14,8 @@ std::vector<double> ParseNumberList(const std::string& flag, const std::string& 
                                     const std::string& meaning);
 // As many finite numbers as `text` holds (at least one).
 std::vector<double> ParseNumberList(const std::string& flag, const std::string& text, const std::string& meaning);
+
+// "WIDTHxHEIGHT" ("160x120", up to 5 digits each) -> {width, height}; nullopt when it is not that.
+std::optional<std::pair<int, int>> ParseWidthHeight(const std::string& text);
 
 }  // namespace softbench

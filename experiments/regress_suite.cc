@@ -14,6 +14,7 @@
 #include "common/markup_escape.h"
 #include "common/json_fields.h"
 #include "common/json_number.h"
+#include "common/number_list.h"
 #include "common/version.h"
 
 namespace softbench::experiments::regress {
@@ -188,12 +189,9 @@ Suite ParseSuite(const std::string& text, const fs::path& path) {
   const auto sizes = List(f, "sizes");
   for (size_t i = 0; i < sizes.size(); ++i) {
     const std::string name = "sizes[" + std::to_string(i) + "]";
-    std::smatch m;
-    const std::string text = sizes[i].is_string() ? sizes[i].get<std::string>() : "";
-    if (!std::regex_match(text, m, std::regex("([0-9]{1,4})x([0-9]{1,4})"))) {
-      f.Fail(name, sizes[i], "\"WIDTHxHEIGHT\", e.g. \"160x120\"");
-    }
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+    const auto wh = ParseWidthHeight(sizes[i].is_string() ? sizes[i].get<std::string>() : "");
+    if (!wh) f.Fail(name, sizes[i], "\"WIDTHxHEIGHT\", e.g. \"160x120\"");
+    const auto [w, h] = *wh;
     if (w < 16 || h < 16 || w > 640 || h > 480) f.Fail(name, sizes[i], "a size from 16x16 up to 640x480");
     s.sizes.emplace_back(w, h);
   }

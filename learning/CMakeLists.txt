@@ -10,6 +10,7 @@ softbench_library(learning
     mlp.cc
     model_store.cc
     normalization.cc
+    prediction_io.cc
     samples.cc
     scg_trainer.cc
     training_data.cc

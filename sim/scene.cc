@@ -216,6 +216,26 @@ void AddClutter(Scene* scene) {
   put("box", near, 0.8, -0.75, {r, r, 0.004});
 }
 
+Scene SceneOverrides::ApplyTo(Scene scene) const {
+  if (frames) scene.render.frames = *frames;
+  if (width) scene.render.width = *width;
+  if (height) scene.render.height = *height;
+  if (fps) scene.render.fps = *fps;
+  if (lighting_drift) scene.lighting.drift_amplitude = *lighting_drift;
+  if (background_change_s) {
+    scene.background.change = true;
+    scene.background.change_start_s = *background_change_s;
+  }
+  if (sensor_noise) scene.sensors.strain_noise_counts = *sensor_noise;
+  if (force_level) scene.script.force_scale = *force_level;
+  if (!camera_model.empty()) scene.camera_model = CameraModelPreset(camera_model, "--camera-model");
+  if (camera_noise) scene.camera_model.read_noise = *camera_noise;
+  if (camera_blur) scene.camera_model.blur_px = *camera_blur;
+  if (camera_jpeg) scene.camera_model.jpeg_quality = *camera_jpeg;
+  if (clutter) AddClutter(&scene);
+  return scene;
+}
+
 SensorSpec SensorPreset(const std::string& name, const std::string& source) {
   // Barrett's figures, each with its source, are in models/README.md (Sensors). The paper's F values,
   // 160-228, are readings of the 8-bit gauges (a 12-bit gauge reads about 2000 unloaded).

@@ -3,6 +3,7 @@
 // experiment, read from scenes/NAME.json (docs/scenes.md). Plain data, validated once on load.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -167,6 +168,24 @@ struct Scene {
 
   // Throws InputError listing every problem, each as "SOURCE: field = value, expected ...".
   void Validate(const std::string& source) const;
+};
+
+// Values that replace a scene's (generate's flags, a sweep job's axes); those not set keep the scene's.
+// The result is validated by the caller, with the scene (Scene::Validate).
+struct SceneOverrides {
+  std::optional<int> frames, width, height;
+  std::optional<double> fps;
+  std::optional<double> lighting_drift;       // lighting.drift_amplitude
+  std::optional<double> background_change_s;  // background.change from this time on
+  std::optional<double> sensor_noise;         // sensors.strain_noise_counts
+  std::optional<double> force_level;          // script.force_scale
+  std::string camera_model;                   // a camera_model preset replacing the scene's ("" = keep)
+  std::optional<double> camera_noise;         // camera_model.read_noise
+  std::optional<double> camera_blur;          // camera_model.blur_px
+  std::optional<int> camera_jpeg;             // camera_model.jpeg_quality
+  bool clutter = false;                       // AddClutter
+
+  Scene ApplyTo(Scene scene) const;
 };
 
 // Reads and validates a scene file. Unknown fields are errors (a typo must not pass silently).

@@ -14,6 +14,7 @@
 #include "common/csv.h"
 #include "common/error.h"
 #include "common/json_fields.h"
+#include "common/number_list.h"
 #include "common/progress_bar.h"
 #include "dataset/dataset.h"
 #include "dataset/manifest.h"
@@ -196,14 +197,15 @@ Sweep LoadSweep(const fs::path& file, const fs::path& scenes_dir) {
 namespace {
 
 // `scene` with the values the sweep sets for `job`.
-Scene ApplyJob(const SweepJob& job, Scene scene) {
-  scene.render.frames = job.frames;
-  scene.render.width = job.width;
-  scene.render.height = job.height;
-  scene.render.fps = job.fps;
-  scene.lighting.drift_amplitude = job.lighting_drift;
-  scene.script.force_scale = job.force_level;
-  return scene;
+Scene ApplyJob(const SweepJob& job, const Scene& scene) {
+  SceneOverrides o;
+  o.frames = job.frames;
+  o.width = job.width;
+  o.height = job.height;
+  o.fps = job.fps;
+  o.lighting_drift = job.lighting_drift;
+  o.force_level = job.force_level;
+  return o.ApplyTo(scene);
 }
 
 // What a sweep file asks for: its axes, and the render settings it overrides (unset: the scene's).
@@ -230,13 +232,10 @@ SweepAxes ReadSweepAxes(const json& j, const std::string& source) {
   if (f.Has("lighting_drift")) axes.drifts = NumberList(f, "lighting_drift");
   if (f.Has("frames")) axes.frames = f.Get<int>("frames");  // exactly an int: get<int>() of 4294967298 gave 2 frames
   if (const json* size = f.Find("size")) {
-    std::smatch m;
-    const std::string text = size->is_string() ? size->get<std::string>() : "";
-    if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
-      f.Fail("size", *size, "\"WIDTHxHEIGHT\", e.g. \"160x120\"");
-    }
-    axes.width = std::stoi(m[1]);
-    axes.height = std::stoi(m[2]);
+    const auto wh = ParseWidthHeight(size->is_string() ? size->get<std::string>() : "");
+    if (!wh) f.Fail("size", *size, "\"WIDTHxHEIGHT\", e.g. \"160x120\"");
+    axes.width = wh->first;
+    axes.height = wh->second;
   }
   if (f.Has("fps")) axes.fps = f.Get<double>("fps");
   f.RejectUnknown();
