@@ -167,6 +167,11 @@ UnseenForceReport ScoreCompareRun(const CompareRun& run, const UnseenForceOption
 // Throws InputError when the frame cannot be read.
 cv::Mat DrawComparisonPicture(const CompareRun& run, const UnseenForceReport& report);
 
+// What `compare` prints: the queries and node pairing, each predictor's mean and Hausdorff error against
+// the tracked and the exact contours, the gain over nearest neighbour, the per-level means, the
+// queries' coverage of the training inputs and the Fig. 11 check.
+std::string ScoreTable(const CompareRun& run, const UnseenForceReport& report);
+
 // The numbers as JSON: learning::ComparisonToJson's object plus where they come from (docs/learning.md).
 nlohmann::json ToJson(const CompareRun& run, const UnseenForceReport& report, const UnseenForceOptions& options,
                       const std::filesystem::path& picture);
