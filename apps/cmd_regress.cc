@@ -54,50 +54,17 @@ class RegressionFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-fs::path DefaultBaseline(const fs::path& suite) {
-  fs::path b = suite;
-  b.replace_extension(".baseline.json");
-  return b;
-}
-
 void RunRegress(const RegressFlags& flags) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. Every input is checked before the slow work: suite, baseline, scenes.
-  const Suite suite = regress::LoadSuite(flags.suite);
-  const fs::path baseline_path = flags.baseline.empty() ? DefaultBaseline(flags.suite) : fs::path(flags.baseline);
-  std::optional<regress::Baseline> baseline;
-  if (!flags.update_baseline) {
-    std::error_code ec;  // a name too long for the system is no baseline file either
-    if (!fs::exists(baseline_path, ec)) {
-      throw InputError(baseline_path.string() + ": no such baseline file (write one with --update-baseline)");
-    }
-    baseline = regress::LoadBaseline(baseline_path);
-    if (baseline->suite != suite.name) {
-      throw InputError(baseline_path.string() + ": suite = \"" + baseline->suite + "\", expected \"" + suite.name +
-                       "\" (the baseline of another suite)");
-    }
-  } else if (std::error_code ec; !flags.scenes.empty() && fs::exists(baseline_path, ec)) {
-    baseline = regress::LoadBaseline(baseline_path);  // a partial update keeps the other cases
-  }
-  for (const std::string& s : flags.scenes) {
-    if (std::find(suite.scenes.begin(), suite.scenes.end(), s) == suite.scenes.end()) {
-      throw InputError("--scene " + s + ": not a scene of suite " + flags.suite);
-    }
-  }
-  std::vector<Case> cases;
-  for (const Case& c : suite.Cases()) {
-    if (flags.scenes.empty() || std::find(flags.scenes.begin(), flags.scenes.end(), c.scene) != flags.scenes.end()) {
-      cases.push_back(c);
-    }
-  }
+  const regress::Plan plan =
+      regress::PlanRun(flags.suite, flags.baseline, flags.update_baseline, flags.scenes, flags.scenes_dir);
+  const Suite& suite = plan.suite;
+  const fs::path& baseline_path = plan.baseline_path;
+  const std::optional<regress::Baseline>& baseline = plan.baseline;
+  const std::vector<Case>& cases = plan.cases;
   // The cache and the reports never replace the suite, its baseline (unless asked to) or a scene.
-  std::vector<fs::path> inputs = {flags.suite};
-  if (!flags.update_baseline) inputs.push_back(baseline_path);
-  for (const std::string& s : suite.scenes) {
-    inputs.push_back(sim::ResolveScene(s, flags.scenes_dir));
-    sim::LoadScene(inputs.back());
-  }
-  CheckOutputsSpareInputs({{"--cache", flags.cache}, {"--json", flags.json}, {"--junit", flags.junit}}, inputs);
+  CheckOutputsSpareInputs({{"--cache", flags.cache}, {"--json", flags.json}, {"--junit", flags.junit}}, plan.inputs);
   std::printf("suite %s (%s): %zu cases, methods", suite.name.c_str(), flags.suite.c_str(), cases.size());
   for (const std::string& m : suite.methods) std::printf(" %s", m.c_str());
   std::printf("; cache %s\n", flags.cache.c_str());

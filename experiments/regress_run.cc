@@ -208,4 +208,42 @@ nlohmann::json ResultsToJson(const Suite& suite, const Results& results, const s
   return j;
 }
 
+Plan PlanRun(const fs::path& suite_file, const fs::path& baseline_file, bool update_baseline,
+             const std::vector<std::string>& only_scenes, const fs::path& scenes_dir) {
+  Plan plan;
+  plan.suite = LoadSuite(suite_file);
+  const Suite& suite = plan.suite;
+  plan.baseline_path = baseline_file;
+  if (plan.baseline_path.empty()) plan.baseline_path = fs::path(suite_file).replace_extension(".baseline.json");
+  std::error_code ec;  // a name too long for the system is no baseline file either
+  if (!update_baseline) {
+    if (!fs::exists(plan.baseline_path, ec)) {
+      throw InputError(plan.baseline_path.string() + ": no such baseline file (write one with --update-baseline)");
+    }
+    plan.baseline = LoadBaseline(plan.baseline_path);
+    if (plan.baseline->suite != suite.name) {
+      throw InputError(plan.baseline_path.string() + ": suite = \"" + plan.baseline->suite + "\", expected \"" +
+                       suite.name + "\" (the baseline of another suite)");
+    }
+  } else if (!only_scenes.empty() && fs::exists(plan.baseline_path, ec)) {
+    plan.baseline = LoadBaseline(plan.baseline_path);  // a partial update keeps the other cases
+  }
+  const auto listed = [](const std::vector<std::string>& list, const std::string& s) {
+    return std::find(list.begin(), list.end(), s) != list.end();
+  };
+  for (const std::string& s : only_scenes) {
+    if (!listed(suite.scenes, s)) throw InputError("--scene " + s + ": not a scene of suite " + suite_file.string());
+  }
+  for (const Case& c : suite.Cases()) {
+    if (only_scenes.empty() || listed(only_scenes, c.scene)) plan.cases.push_back(c);
+  }
+  plan.inputs = {suite_file};
+  if (!update_baseline) plan.inputs.push_back(plan.baseline_path);
+  for (const std::string& s : suite.scenes) {
+    plan.inputs.push_back(sim::ResolveScene(s, scenes_dir));
+    sim::LoadScene(plan.inputs.back());
+  }
+  return plan;
+}
+
 }  // namespace softbench::experiments::regress

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,21 @@ struct RunOptions {
   std::function<void(const std::string&)> say;
   std::function<void(const std::string&)> warn;
 };
+
+// What one `regress` run reads and runs, checked before the slow work.
+struct Plan {
+  Suite suite;
+  std::filesystem::path baseline_path;    // the baseline file compared with (or written)
+  std::optional<Baseline> baseline;       // read unless a full update replaces it
+  std::vector<Case> cases;                // the suite's, or those of `only_scenes`
+  std::vector<std::filesystem::path> inputs;  // what no output may replace: suite, baseline, scene files
+};
+
+// Reads the suite, its baseline ("" = SUITE with .json -> .baseline.json; required unless
+// `update_baseline`, kept for a partial update) and every scene, and picks the cases of `only_scenes`
+// (empty: all). Throws InputError naming the file for anything missing or malformed.
+Plan PlanRun(const std::filesystem::path& suite_file, const std::filesystem::path& baseline_file, bool update_baseline,
+             const std::vector<std::string>& only_scenes, const std::filesystem::path& scenes_dir);
 
 // Everything that determines a generated dataset: the scene file's text, the hand model's files, the
 // case's seed, length and size, and the software version (SHA-256 of the files).
