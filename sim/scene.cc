@@ -39,155 +39,206 @@ std::array<int, 3> ElementCounts(const ObjectSpec& o) {
   return counts;
 }
 
-void Scene::Validate(const std::string& source) const {
-  std::vector<std::string> problems;
-  auto need = [&](bool ok, const std::string& field, double value, const std::string& expected) {
-    if (!ok || !std::isfinite(value)) problems.push_back(field + " = " + Num(value) + ", expected " + expected);
-  };
-  const ObjectSpec& o = object;
-  if (!IsSafePathComponent(name)) problems.push_back("name = '" + name + "', expected " + kSafePathComponentRule);
+namespace {
+
+// The problems found in a scene, each "field = value, expected ...", reported together.
+class Problems {
+ public:
+  void Need(bool ok, const std::string& field, double value, const std::string& expected) {
+    if (!ok || !std::isfinite(value)) Add(field + " = " + Num(value) + ", expected " + expected);
+  }
+  void Add(std::string problem) { list_.push_back(std::move(problem)); }
+  bool empty() const { return list_.empty(); }
+  void ThrowIfAny(const std::string& source) const {
+    if (list_.empty()) return;
+    std::string message = source + ": ";
+    for (size_t i = 0; i < list_.size(); ++i) message += (i ? "; " : "") + list_[i];
+    throw InputError(message);
+  }
+
+ private:
+  std::vector<std::string> list_;
+};
+
+void CheckObject(const ObjectSpec& o, Problems& p) {
   if (!IsSafePathComponent(o.name)) {
-    problems.push_back("object.name = '" + o.name + "', expected " + kSafePathComponentRule);
+    p.Add("object.name = '" + o.name + "', expected " + kSafePathComponentRule);
   }
   if (o.shape != "ellipsoid" && o.shape != "box" && o.shape != "cylinder") {
-    problems.push_back("object.shape = '" + o.shape + "', expected ellipsoid, box or cylinder");
+    p.Add("object.shape = '" + o.shape + "', expected ellipsoid, box or cylinder");
   }
   for (int i = 0; i < 3; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";
-    need(o.size_m[i] > 0.005 && o.size_m[i] <= 0.15, "object.size_m" + idx, o.size_m[i], "in (0.005, 0.15] m");
+    p.Need(o.size_m[i] > 0.005 && o.size_m[i] <= 0.15, "object.size_m" + idx, o.size_m[i], "in (0.005, 0.15] m");
   }
-  need(o.element_spacing_m >= 0.004 && o.element_spacing_m <= 0.05, "object.element_spacing_m", o.element_spacing_m, "in [0.004, 0.05] m");
-  if (problems.empty()) {
+  p.Need(o.element_spacing_m >= 0.004 && o.element_spacing_m <= 0.05, "object.element_spacing_m", o.element_spacing_m,
+         "in [0.004, 0.05] m");
+  if (p.empty()) {
     const std::array<int, 3> counts = ElementCounts(o);
     for (int i = 0; i < 3; ++i) {
-      need(counts[i] >= 3 && counts[i] <= 15, "object.size_m[" + std::to_string(i) + "] / element_spacing_m",
-           counts[i], "3..15 elements along each axis");
+      p.Need(counts[i] >= 3 && counts[i] <= 15, "object.size_m[" + std::to_string(i) + "] / element_spacing_m",
+             counts[i], "3..15 elements along each axis");
     }
   }
-  need(o.element_radius_m > 0 && o.element_radius_m < 0.03, "object.element_radius_m", o.element_radius_m, "in (0, 0.03) m");
-  need(o.skin_inflate_m >= 0 && o.skin_inflate_m <= o.element_radius_m, "object.skin_inflate_m", o.skin_inflate_m,
-       "in [0, element_radius_m] m");
-  need(o.mass_kg > 0 && o.mass_kg < 5, "object.mass_kg", o.mass_kg, "in (0, 5) kg");
-  need(o.stiffness_timeconst_s > 0 && o.stiffness_timeconst_s < 1, "object.stiffness_timeconst_s", o.stiffness_timeconst_s, "in (0, 1) s");
-  need(o.coupling_timeconst_s > 0 && o.coupling_timeconst_s < 1, "object.coupling_timeconst_s", o.coupling_timeconst_s, "in (0, 1) s");
-  need(o.damping_ratio > 0, "object.damping_ratio", o.damping_ratio, "> 0");
-  need(o.element_stiffness_N_m >= 0 && o.element_stiffness_N_m <= 1e4, "object.element_stiffness_N_m",
-       o.element_stiffness_N_m, "in [0, 10000] N/m");
-  need(o.element_armature_kg >= 0 && o.element_armature_kg <= 1, "object.element_armature_kg", o.element_armature_kg,
-       "in [0, 1] kg");
-  need(o.friction > 0, "object.friction", o.friction, "> 0");
+  p.Need(o.element_radius_m > 0 && o.element_radius_m < 0.03, "object.element_radius_m", o.element_radius_m,
+         "in (0, 0.03) m");
+  p.Need(o.skin_inflate_m >= 0 && o.skin_inflate_m <= o.element_radius_m, "object.skin_inflate_m", o.skin_inflate_m,
+         "in [0, element_radius_m] m");
+  p.Need(o.mass_kg > 0 && o.mass_kg < 5, "object.mass_kg", o.mass_kg, "in (0, 5) kg");
+  p.Need(o.stiffness_timeconst_s > 0 && o.stiffness_timeconst_s < 1, "object.stiffness_timeconst_s",
+         o.stiffness_timeconst_s, "in (0, 1) s");
+  p.Need(o.coupling_timeconst_s > 0 && o.coupling_timeconst_s < 1, "object.coupling_timeconst_s",
+         o.coupling_timeconst_s, "in (0, 1) s");
+  p.Need(o.damping_ratio > 0, "object.damping_ratio", o.damping_ratio, "> 0");
+  p.Need(o.element_stiffness_N_m >= 0 && o.element_stiffness_N_m <= 1e4, "object.element_stiffness_N_m",
+         o.element_stiffness_N_m, "in [0, 10000] N/m");
+  p.Need(o.element_armature_kg >= 0 && o.element_armature_kg <= 1, "object.element_armature_kg", o.element_armature_kg,
+         "in [0, 1] kg");
+  p.Need(o.friction > 0, "object.friction", o.friction, "> 0");
   for (int i = 0; i < 3; ++i) {
-    need(o.color[i] >= 0 && o.color[i] <= 1, "object.color[" + std::to_string(i) + "]", o.color[i], "in [0, 1]");
-    need(background.color[i] >= 0 && background.color[i] <= 1, "background.color[" + std::to_string(i) + "]", background.color[i], "in [0, 1]");
-    need(background.color2[i] >= 0 && background.color2[i] <= 1, "background.color2[" + std::to_string(i) + "]", background.color2[i], "in [0, 1]");
+    p.Need(o.color[i] >= 0 && o.color[i] <= 1, "object.color[" + std::to_string(i) + "]", o.color[i], "in [0, 1]");
   }
   if (o.has_target) {
-    need(o.target_youngs_modulus_kPa >= 0.1 && o.target_youngs_modulus_kPa <= 1e5, "object.target.youngs_modulus_kPa",
-         o.target_youngs_modulus_kPa, "in [0.1, 100000] kPa");
-    need(o.target_poisson_ratio >= 0 && o.target_poisson_ratio < 0.5, "object.target.poisson_ratio", o.target_poisson_ratio,
-         "in [0, 0.5)");
-    if (o.target_source.empty()) problems.push_back("object.target.source is empty, expected the published data it comes from");
+    p.Need(o.target_youngs_modulus_kPa >= 0.1 && o.target_youngs_modulus_kPa <= 1e5, "object.target.youngs_modulus_kPa",
+           o.target_youngs_modulus_kPa, "in [0.1, 100000] kPa");
+    p.Need(o.target_poisson_ratio >= 0 && o.target_poisson_ratio < 0.5, "object.target.poisson_ratio",
+           o.target_poisson_ratio, "in [0, 0.5)");
+    if (o.target_source.empty()) p.Add("object.target.source is empty, expected the published data it comes from");
   }
-  need(o.grid_lines >= 2 && o.grid_lines <= 20, "object.grid_lines", o.grid_lines, "2..20");
-  if (pedestal.enabled) {
-    need(pedestal.height_m >= 0.01 && pedestal.height_m <= 0.2, "pedestal.height_m", pedestal.height_m, "in [0.01, 0.2] m");
-    // The pedestal must stay under the object, hidden by it from the top camera.
-    const double half_width = std::min(o.size_m[0], o.size_m[1]);
-    need(pedestal.radius_m >= 0.005 && pedestal.radius_m < half_width, "pedestal.radius_m", pedestal.radius_m,
+  p.Need(o.grid_lines >= 2 && o.grid_lines <= 20, "object.grid_lines", o.grid_lines, "2..20");
+}
+
+// The pedestal stays under the object, hidden by it from the top camera.
+void CheckPedestal(const PedestalSpec& pedestal, const ObjectSpec& o, Problems& p) {
+  if (!pedestal.enabled) return;
+  p.Need(pedestal.height_m >= 0.01 && pedestal.height_m <= 0.2, "pedestal.height_m", pedestal.height_m,
+         "in [0.01, 0.2] m");
+  const double half_width = std::min(o.size_m[0], o.size_m[1]);
+  p.Need(pedestal.radius_m >= 0.005 && pedestal.radius_m < half_width, "pedestal.radius_m", pedestal.radius_m,
          "in [0.005, " + Num(half_width) + ") m (under the object: less than its smaller horizontal half size)");
-    need(pedestal.glue_radius_m >= 0 && pedestal.glue_radius_m <= pedestal.radius_m, "pedestal.glue_radius_m",
+  p.Need(pedestal.glue_radius_m >= 0 && pedestal.glue_radius_m <= pedestal.radius_m, "pedestal.glue_radius_m",
          pedestal.glue_radius_m, "in [0, radius_m] m");
-    if (pedestal.glue_radius_m > 0 && o.shape == "cylinder") {
-      problems.push_back("pedestal.glue_radius_m = " + Num(pedestal.glue_radius_m) + ", expected 0 for a cylinder (glue is for ellipsoids and boxes)");
-    }
+  if (pedestal.glue_radius_m > 0 && o.shape == "cylinder") {
+    p.Add("pedestal.glue_radius_m = " + Num(pedestal.glue_radius_m) +
+          ", expected 0 for a cylinder (glue is for ellipsoids and boxes)");
   }
-  need(camera.height_m > 0.1 && camera.height_m < 3, "camera.height_m", camera.height_m, "in (0.1, 3) m");
-  need(camera.fovy_deg > 5 && camera.fovy_deg < 120, "camera.fovy_deg", camera.fovy_deg, "in (5, 120) degrees");
-  const CameraModelSpec& cm = camera_model;
-  need(cm.read_noise >= 0 && cm.read_noise <= 64, "camera_model.read_noise", cm.read_noise, "in [0, 64] grey levels");
-  need(cm.shot_noise >= 0 && cm.shot_noise <= 16, "camera_model.shot_noise", cm.shot_noise, "in [0, 16] grey levels");
-  need(cm.blur_px >= 0 && cm.blur_px <= 10, "camera_model.blur_px", cm.blur_px, "in [0, 10] px");
-  need(cm.vignetting >= 0 && cm.vignetting <= 0.8, "camera_model.vignetting", cm.vignetting, "in [0, 0.8]");
-  need(cm.exposure_drift >= 0 && cm.exposure_drift < 0.5, "camera_model.exposure_drift", cm.exposure_drift, "in [0, 0.5)");
-  need(cm.white_balance_drift >= 0 && cm.white_balance_drift < 0.3, "camera_model.white_balance_drift",
-       cm.white_balance_drift, "in [0, 0.3)");
-  need(cm.drift_period_s > 0 && cm.drift_period_s <= 1e6, "camera_model.drift_period_s", cm.drift_period_s, "in (0, 1e6] s");
-  need(cm.jpeg_quality >= 0 && cm.jpeg_quality <= 100, "camera_model.jpeg_quality", cm.jpeg_quality,
-       "in [0, 100] (0: lossless)");
-  need(lighting.intensity > 0 && lighting.intensity <= 1.5, "lighting.intensity", lighting.intensity, "in (0, 1.5]");
-  need(lighting.drift_amplitude >= 0 && lighting.drift_amplitude < 0.5, "lighting.drift_amplitude", lighting.drift_amplitude, "in [0, 0.5)");
-  need(lighting.drift_period_s > 0, "lighting.drift_period_s", lighting.drift_period_s, "> 0");
-  need(background.change_start_s >= 0, "background.change_start_s", background.change_start_s, ">= 0");
-  if (background.texture != "plain" && background.texture != "cloth") {
-    problems.push_back("background.texture = '" + background.texture + "', expected plain or cloth");
+}
+
+void CheckCamera(const CameraSpec& camera, const CameraModelSpec& cm, Problems& p) {
+  p.Need(camera.height_m > 0.1 && camera.height_m < 3, "camera.height_m", camera.height_m, "in (0.1, 3) m");
+  p.Need(camera.fovy_deg > 5 && camera.fovy_deg < 120, "camera.fovy_deg", camera.fovy_deg, "in (5, 120) degrees");
+  p.Need(cm.read_noise >= 0 && cm.read_noise <= 64, "camera_model.read_noise", cm.read_noise, "in [0, 64] grey levels");
+  p.Need(cm.shot_noise >= 0 && cm.shot_noise <= 16, "camera_model.shot_noise", cm.shot_noise, "in [0, 16] grey levels");
+  p.Need(cm.blur_px >= 0 && cm.blur_px <= 10, "camera_model.blur_px", cm.blur_px, "in [0, 10] px");
+  p.Need(cm.vignetting >= 0 && cm.vignetting <= 0.8, "camera_model.vignetting", cm.vignetting, "in [0, 0.8]");
+  p.Need(cm.exposure_drift >= 0 && cm.exposure_drift < 0.5, "camera_model.exposure_drift", cm.exposure_drift,
+         "in [0, 0.5)");
+  p.Need(cm.white_balance_drift >= 0 && cm.white_balance_drift < 0.3, "camera_model.white_balance_drift",
+         cm.white_balance_drift, "in [0, 0.3)");
+  p.Need(cm.drift_period_s > 0 && cm.drift_period_s <= 1e6, "camera_model.drift_period_s", cm.drift_period_s,
+         "in (0, 1e6] s");
+  p.Need(cm.jpeg_quality >= 0 && cm.jpeg_quality <= 100, "camera_model.jpeg_quality", cm.jpeg_quality,
+         "in [0, 100] (0: lossless)");
+}
+
+void CheckLook(const LightingSpec& l, const BackgroundSpec& b, Problems& p) {
+  p.Need(l.intensity > 0 && l.intensity <= 1.5, "lighting.intensity", l.intensity, "in (0, 1.5]");
+  p.Need(l.drift_amplitude >= 0 && l.drift_amplitude < 0.5, "lighting.drift_amplitude", l.drift_amplitude,
+         "in [0, 0.5)");
+  p.Need(l.drift_period_s > 0, "lighting.drift_period_s", l.drift_period_s, "> 0");
+  for (int i = 0; i < 3; ++i) {
+    p.Need(b.color[i] >= 0 && b.color[i] <= 1, "background.color[" + std::to_string(i) + "]", b.color[i], "in [0, 1]");
+    p.Need(b.color2[i] >= 0 && b.color2[i] <= 1, "background.color2[" + std::to_string(i) + "]", b.color2[i],
+           "in [0, 1]");
   }
-  if (background.distractors.size() > 16) {
-    problems.push_back("background.distractors: " + std::to_string(background.distractors.size()) + ", at most 16");
+  p.Need(b.change_start_s >= 0, "background.change_start_s", b.change_start_s, ">= 0");
+  if (b.texture != "plain" && b.texture != "cloth") {
+    p.Add("background.texture = '" + b.texture + "', expected plain or cloth");
   }
-  for (size_t i = 0; i < background.distractors.size(); ++i) {
-    const DistractorSpec& d = background.distractors[i];
+  if (b.distractors.size() > 16) {
+    p.Add("background.distractors: " + std::to_string(b.distractors.size()) + ", at most 16");
+  }
+  for (size_t i = 0; i < b.distractors.size(); ++i) {
+    const DistractorSpec& d = b.distractors[i];
     const std::string name = "background.distractors[" + std::to_string(i) + "]";
     if (d.shape != "box" && d.shape != "cylinder" && d.shape != "sphere") {
-      problems.push_back(name + ".shape = '" + d.shape + "', expected box, cylinder or sphere");
+      p.Add(name + ".shape = '" + d.shape + "', expected box, cylinder or sphere");
     }
     for (int c = 0; c < 3; ++c) {
-      need(d.color[c] >= 0 && d.color[c] <= 1, name + ".color[" + std::to_string(c) + "]", d.color[c], "in [0, 1]");
-      need(d.size_m[c] > 0 && d.size_m[c] <= 0.1, name + ".size_m[" + std::to_string(c) + "]", d.size_m[c], "in (0, 0.1] m");
+      p.Need(d.color[c] >= 0 && d.color[c] <= 1, name + ".color[" + std::to_string(c) + "]", d.color[c], "in [0, 1]");
+      p.Need(d.size_m[c] > 0 && d.size_m[c] <= 0.1, name + ".size_m[" + std::to_string(c) + "]", d.size_m[c],
+             "in (0, 0.1] m");
     }
     for (int c = 0; c < 2; ++c) {
-      need(std::abs(d.position_m[c]) <= 0.5, name + ".position_m[" + std::to_string(c) + "]", d.position_m[c],
-           "in [-0.5, 0.5] m");
+      p.Need(std::abs(d.position_m[c]) <= 0.5, name + ".position_m[" + std::to_string(c) + "]", d.position_m[c],
+             "in [-0.5, 0.5] m");
     }
   }
-  need(background.change_duration_s > 0, "background.change_duration_s", background.change_duration_s, "> 0");
-  need(sensors.encoder_counts_per_rev > 0, "sensors.encoder_counts_per_rev", sensors.encoder_counts_per_rev, "> 0");
-  need(sensors.strain_gain_counts_per_Nm > 0, "sensors.strain_gain_counts_per_Nm", sensors.strain_gain_counts_per_Nm, "> 0");
-  need(sensors.strain_noise_counts >= 0, "sensors.strain_noise_counts", sensors.strain_noise_counts, ">= 0");
-  need(sensors.strain_max_counts > sensors.strain_offset_counts && sensors.strain_offset_counts >= 0,
-       "sensors.strain_max_counts", sensors.strain_max_counts, "> strain_offset_counts >= 0");
-  need(render.width >= 16 && render.width <= 640, "render.width", render.width, "16..640");
-  need(render.height >= 16 && render.height <= 480, "render.height", render.height, "16..480");
-  // At least 1 frame/s: each frame is simulated in full, and 0.0001 frames/s meant hours of physics per frame.
-  need(render.fps >= 1 && render.fps <= 240, "render.fps", render.fps, "in [1, 240]");
-  need(render.frames >= 1 && render.frames <= 100000, "render.frames", render.frames, "1..100000");
-  need(hand.spread_deg >= 0 && hand.spread_deg <= 180, "hand.spread_deg", hand.spread_deg, "0..180");
-  need(hand.breakaway_torque_Nm > 0, "hand.breakaway_torque_Nm", hand.breakaway_torque_Nm, "> 0");
-  need(hand.stall_torque_Nm > hand.breakaway_torque_Nm && hand.stall_torque_Nm <= 10, "hand.stall_torque_Nm",
-       hand.stall_torque_Nm, "in (breakaway_torque_Nm, 10] N.m");
-  need(script.open_deg >= 0 && script.open_deg < 140, "script.open_deg", script.open_deg, "0..140");
-  need(script.settle_s >= 0, "script.settle_s", script.settle_s, ">= 0");
-  if (script.cycles.empty()) problems.push_back("script.cycles is empty, expected at least one cycle");
+  p.Need(b.change_duration_s > 0, "background.change_duration_s", b.change_duration_s, "> 0");
+}
+
+void CheckScript(const ScriptSpec& script, Problems& p) {
+  p.Need(script.open_deg >= 0 && script.open_deg < 140, "script.open_deg", script.open_deg, "0..140");
+  p.Need(script.settle_s >= 0, "script.settle_s", script.settle_s, ">= 0");
+  if (script.cycles.empty()) p.Add("script.cycles is empty, expected at least one cycle");
   for (size_t c = 0; c < script.cycles.size(); ++c) {
     const CycleSpec& cy = script.cycles[c];
-    const std::string p = "script.cycles[" + std::to_string(c) + "].";
-    need(cy.close_s > 0, p + "close_s", cy.close_s, "> 0");
-    need(cy.open_s > 0, p + "open_s", cy.open_s, "> 0");
-    need(cy.hold_s >= 0, p + "hold_s", cy.hold_s, ">= 0");
-    need(cy.rest_s >= 0, p + "rest_s", cy.rest_s, ">= 0");
-    need(cy.peak_deg > script.open_deg && cy.peak_deg <= 140, p + "peak_deg", cy.peak_deg, "in (open_deg, 140]");
+    const std::string cycle = "script.cycles[" + std::to_string(c) + "].";
+    p.Need(cy.close_s > 0, cycle + "close_s", cy.close_s, "> 0");
+    p.Need(cy.open_s > 0, cycle + "open_s", cy.open_s, "> 0");
+    p.Need(cy.hold_s >= 0, cycle + "hold_s", cy.hold_s, ">= 0");
+    p.Need(cy.rest_s >= 0, cycle + "rest_s", cy.rest_s, ">= 0");
+    p.Need(cy.peak_deg > script.open_deg && cy.peak_deg <= 140, cycle + "peak_deg", cy.peak_deg, "in (open_deg, 140]");
     // The deepest squeeze any finger is commanded to must stay within the proximal joint's range.
     const double max_scale = *std::max_element(script.finger_scale.begin(), script.finger_scale.end());
     const double deepest = script.open_deg + (cy.peak_deg - script.open_deg) * max_scale * script.force_scale;
-    need(deepest <= 140, p + "peak_deg * finger_scale * force_scale", deepest, "<= 140 degrees");
+    p.Need(deepest <= 140, cycle + "peak_deg * finger_scale * force_scale", deepest, "<= 140 degrees");
   }
-  need(script.force_scale > 0 && script.force_scale <= 2, "script.force_scale", script.force_scale, "in (0, 2]");
+  p.Need(script.force_scale > 0 && script.force_scale <= 2, "script.force_scale", script.force_scale, "in (0, 2]");
   for (int i = 0; i < 3; ++i) {
-    need(script.finger_delay_s[i] >= 0, "script.finger_delay_s[" + std::to_string(i) + "]", script.finger_delay_s[i], ">= 0");
-    need(script.finger_scale[i] > 0 && script.finger_scale[i] <= 2, "script.finger_scale[" + std::to_string(i) + "]", script.finger_scale[i], "in (0, 2]");
+    p.Need(script.finger_delay_s[i] >= 0, "script.finger_delay_s[" + std::to_string(i) + "]", script.finger_delay_s[i],
+           ">= 0");
+    p.Need(script.finger_scale[i] > 0 && script.finger_scale[i] <= 2, "script.finger_scale[" + std::to_string(i) + "]",
+           script.finger_scale[i], "in (0, 2]");
   }
+}
+
+}  // namespace
+
+void Scene::Validate(const std::string& source) const {
+  Problems p;
+  if (!IsSafePathComponent(name)) p.Add("name = '" + name + "', expected " + kSafePathComponentRule);
+  CheckObject(object, p);
+  CheckPedestal(pedestal, object, p);
+  CheckCamera(camera, camera_model, p);
+  CheckLook(lighting, background, p);
+  p.Need(sensors.encoder_counts_per_rev > 0, "sensors.encoder_counts_per_rev", sensors.encoder_counts_per_rev, "> 0");
+  p.Need(sensors.strain_gain_counts_per_Nm > 0, "sensors.strain_gain_counts_per_Nm", sensors.strain_gain_counts_per_Nm,
+         "> 0");
+  p.Need(sensors.strain_noise_counts >= 0, "sensors.strain_noise_counts", sensors.strain_noise_counts, ">= 0");
+  p.Need(sensors.strain_max_counts > sensors.strain_offset_counts && sensors.strain_offset_counts >= 0,
+         "sensors.strain_max_counts", sensors.strain_max_counts, "> strain_offset_counts >= 0");
+  p.Need(render.width >= 16 && render.width <= 640, "render.width", render.width, "16..640");
+  p.Need(render.height >= 16 && render.height <= 480, "render.height", render.height, "16..480");
+  // At least 1 frame/s: each frame is simulated in full, and 0.0001 frames/s meant hours of physics per frame.
+  p.Need(render.fps >= 1 && render.fps <= 240, "render.fps", render.fps, "in [1, 240]");
+  p.Need(render.frames >= 1 && render.frames <= 100000, "render.frames", render.frames, "1..100000");
+  p.Need(hand.spread_deg >= 0 && hand.spread_deg <= 180, "hand.spread_deg", hand.spread_deg, "0..180");
+  p.Need(hand.breakaway_torque_Nm > 0, "hand.breakaway_torque_Nm", hand.breakaway_torque_Nm, "> 0");
+  p.Need(hand.stall_torque_Nm > hand.breakaway_torque_Nm && hand.stall_torque_Nm <= 10, "hand.stall_torque_Nm",
+         hand.stall_torque_Nm, "in (breakaway_torque_Nm, 10] N.m");
+  CheckScript(script, p);
   // MuJoCo clamps solref time constants below two timesteps (its "refsafe"), so smaller values would
   // silently mean the same thing.
-  need(o.stiffness_timeconst_s >= 2 * timestep_s, "object.stiffness_timeconst_s", o.stiffness_timeconst_s,
-       ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
-  need(o.coupling_timeconst_s >= 2 * timestep_s, "object.coupling_timeconst_s", o.coupling_timeconst_s,
-       ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
-  need(timestep_s >= 0.0005 && timestep_s <= 0.005, "timestep_s", timestep_s, "in [0.0005, 0.005] s");
-  need(solver_iterations >= 10 && solver_iterations <= 200, "solver_iterations", solver_iterations, "in [10, 200]");
-  need(solver_tolerance >= 1e-10 && solver_tolerance <= 1e-3, "solver_tolerance", solver_tolerance, "in [1e-10, 1e-3]");
-  if (problems.empty()) return;
-  std::string message = source + ": ";
-  for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
-  throw InputError(message);
+  p.Need(object.stiffness_timeconst_s >= 2 * timestep_s, "object.stiffness_timeconst_s", object.stiffness_timeconst_s,
+         ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
+  p.Need(object.coupling_timeconst_s >= 2 * timestep_s, "object.coupling_timeconst_s", object.coupling_timeconst_s,
+         ">= 2 * timestep_s (MuJoCo clamps smaller time constants)");
+  p.Need(timestep_s >= 0.0005 && timestep_s <= 0.005, "timestep_s", timestep_s, "in [0.0005, 0.005] s");
+  p.Need(solver_iterations >= 10 && solver_iterations <= 200, "solver_iterations", solver_iterations, "in [10, 200]");
+  p.Need(solver_tolerance >= 1e-10 && solver_tolerance <= 1e-3, "solver_tolerance", solver_tolerance,
+         "in [1e-10, 1e-3]");
+  p.ThrowIfAny(source);
 }
 
 void AddClutter(Scene* scene) {
