@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <utility>
 
 #include "common/error.h"
 #include "dataset/dataset.h"
@@ -247,6 +248,190 @@ double LoadingCorrelation(const std::vector<double>& force, const std::vector<do
                   std::vector<double>(strain.begin(), strain.begin() + peak + 1));
 }
 
+namespace {
+
+// Strain of finger f against its true tip force while it closes (its motor advancing) in contact:
+// the hand's strain gauge must follow the squeeze, not the release, when the opening finger can drag
+// the back of its fingertip over the object.
+void CheckFingerStrain(int f, double noise, const std::vector<SensorSample>& sensors,
+                       const std::vector<StateSample>& state, TruthReport* r) {
+  std::vector<double> force, strain, coupled_force, coupled_strain;
+  // One closing alone, up to its peak force: the pooled figure mixes closings of different force
+  // levels and the plateau after the peak. A closing is a run of frames whose motor count rises, so
+  // a stall of the count near breakaway splits it (runs under 5 frames to their peak are skipped).
+  size_t run_begin = 0;  // the current closing's first entry in force / strain
+  r->loading_correlation_min[f] = 1;
+  auto end_run = [&] {
+    const double rho = LoadingCorrelation(std::vector<double>(force.begin() + run_begin, force.end()),
+                                          std::vector<double>(strain.begin() + run_begin, strain.end()));
+    if (!std::isnan(rho)) {
+      r->loading_correlation_min[f] = std::min(r->loading_correlation_min[f], rho);
+      ++r->loadings[f];
+    }
+    run_begin = force.size();
+  };
+  for (int i = 1; i < r->frames; ++i) {
+    const bool closing = sensors[i].finger_counts[f] > sensors[i - 1].finger_counts[f];
+    if (!closing || state[i].contact_force_N[f] <= kContactForce_N) {
+      end_run();
+      continue;
+    }
+    force.push_back(state[i].contact_force_N[f]);
+    strain.push_back(sensors[i].strain_counts[f]);
+    if (!state[i].breakaway[f]) {
+      coupled_force.push_back(state[i].contact_force_N[f]);
+      coupled_strain.push_back(sensors[i].strain_counts[f]);
+    }
+    // A reversal: the tip force rose markedly (10 %) while the strain reading fell beyond noise.
+    if (state[i - 1].contact_force_N[f] > kContactForce_N &&
+        state[i].contact_force_N[f] > 1.1 * state[i - 1].contact_force_N[f] &&
+        sensors[i].strain_counts[f] < sensors[i - 1].strain_counts[f] - 4 * noise) {
+      ++r->strain_reversals[f];
+    }
+  }
+  end_run();
+  if (r->loadings[f] == 0) r->loading_correlation_min[f] = std::numeric_limits<double>::quiet_NaN();
+  r->contact_frames[f] = static_cast<int>(force.size());
+  r->strain_force_correlation[f] = Spearman(force, strain);
+  r->coupled_contact_frames[f] = static_cast<int>(coupled_force.size());
+  r->coupled_strain_force_correlation[f] = Spearman(coupled_force, coupled_strain);
+}
+
+// Encoders: on coupled frames the count is the proximal angle times its ratio. Broken away, the
+// proximal link must hold the angle it had at the first broken-away frame (the last coupled frame
+// lies up to a frame's travel before the breakaway itself) while the distal link gains.
+void CheckEncoders(const DatasetInfo& info, const std::vector<SensorSample>& sensors,
+                   const std::vector<StateSample>& state, TruthReport* r) {
+  const double cpr = info.calibration.finger_counts_per_motor_rad;
+  std::array<double, 3> proximal_at_break{}, distal_at_break{};
+  for (int i = 0; i < r->frames; ++i) {
+    for (int f = 0; f < 3; ++f) {
+      if (!state[i].breakaway[f]) {
+        const double expected = state[i].proximal_rad[f] * info.calibration.proximal_ratio * cpr;
+        r->encoder_max_error_counts = std::max(r->encoder_max_error_counts, std::fabs(sensors[i].finger_counts[f] - expected));
+        distal_at_break[f] = state[i].distal_rad[f];
+      } else {
+        if (i == 0 || !state[i - 1].breakaway[f]) proximal_at_break[f] = state[i].proximal_rad[f];
+        ++r->breakaway_frames;
+        r->breakaway_proximal_drift_rad = std::max(r->breakaway_proximal_drift_rad, std::fabs(state[i].proximal_rad[f] - proximal_at_break[f]));
+        r->breakaway_distal_gain_rad = std::max(r->breakaway_distal_gain_rad, state[i].distal_rad[f] - distal_at_break[f]);
+      }
+    }
+  }
+}
+
+// The shape every silhouette is compared with: frame 0's.
+struct RestShape {
+  std::vector<cv::Point> contour;       // outer boundary of silhouette 0, pixel chain
+  geometry::PixelDistanceMap distance;  // distance map of `contour`'s pixels, image size
+};
+
+// Reads silhouette 0 and sets the rest width; throws when the object is not in the first frame.
+RestShape ReadRestShape(const DatasetPaths& paths, cv::Size image_size, TruthReport* r) {
+  const cv::Mat rest = ReadMask(paths.Silhouette(0), image_size);
+  std::vector<cv::Point> contour = geometry::LargestContourChain(rest);
+  geometry::PixelDistanceMap distance(contour, rest.size());
+  const cv::Rect box = cv::boundingRect(rest);
+  r->rest_width_px = std::min(box.width, box.height);
+  if (r->rest_width_px <= 0) throw InputError(paths.Silhouette(0).string() + ": the object is not in the first frame");
+  return {std::move(contour), std::move(distance)};
+}
+
+// What the image checks gather over the sampled frames before it becomes figures of the report.
+struct ImageTally {
+  double object_hue = -1;                // median hue under frame 0's mask, deg; −1 until measured
+  long agree = 0;                        // mask pixels whose frame colour is the object's or grid ink
+  long total = 0;                        // mask pixels seen
+  std::vector<double> marker_distances;  // px, one per visible on-outline marker-frame
+  bool squeezed = false;                 // the silhouette has deformed by over 5 % of the rest width
+};
+
+// Shape change: the silhouette's contour against the rest contour, rigid motion taken out; and the
+// share of the silhouette the fingers hide from the mask.
+void MeasureDeformationAndOcclusion(int i, const cv::Mat& silhouette, const cv::Mat& mask, const RestShape& rest,
+                                    bool hand_open, ImageTally* tally, TruthReport* r) {
+  const double deformation = RigidlyAlignedHausdorff(geometry::LargestContourChain(silhouette), rest.contour, rest.distance);
+  r->max_deformation_px = std::max(r->max_deformation_px, deformation);
+  if (deformation > 0.05 * r->rest_width_px) tally->squeezed = true;
+  if (tally->squeezed && hand_open) r->final_deformation_frac = deformation / r->rest_width_px;
+  const double sil_pixels = cv::countNonZero(silhouette);
+  const double hidden = sil_pixels - cv::countNonZero(mask & silhouette);
+  if (sil_pixels > 0 && hidden / sil_pixels > r->max_occlusion_frac) {
+    r->max_occlusion_frac = hidden / sil_pixels;
+    r->max_occlusion_frame = i;
+  }
+}
+
+// Colour: hue of the frame under the mask against the object's hue (median of frame 0).
+void TallyMaskColour(const cv::Mat& frame, const cv::Mat& mask, bool has_grid, ImageTally* tally) {
+  cv::Mat hsv;
+  cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV_FULL);
+  if (tally->object_hue < 0) {
+    std::vector<double> hues;
+    for (int y = 0; y < mask.rows; ++y)
+      for (int x = 0; x < mask.cols; ++x)
+        if (mask.at<unsigned char>(y, x) && hsv.at<cv::Vec3b>(y, x)[1] > 60) hues.push_back(hsv.at<cv::Vec3b>(y, x)[0] * 360.0 / 256);
+    tally->object_hue = Percentile(hues, 0.5);
+  }
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) {
+      if (!mask.at<unsigned char>(y, x)) continue;
+      const cv::Vec3b p = hsv.at<cv::Vec3b>(y, x);
+      const bool grid_ink = has_grid && p[2] < 70;
+      const bool object_colour = p[1] > 40 && HueDistance(p[0] * 360.0 / 256, tally->object_hue) <= kHueTolerance_deg;
+      tally->agree += (grid_ink || object_colour) ? 1 : 0;
+      ++tally->total;
+    }
+  }
+}
+
+// Markers: distance of each one on the outline to the nearest boundary pixel centre of the mask;
+// visible markers that left the outline are only counted.
+void MeasureMarkers(const cv::Mat& mask, const std::vector<LabeledPoint>& markers, ImageTally* tally,
+                    TruthReport* r) {
+  cv::Mat eroded;
+  cv::erode(mask, eroded, cv::Mat());
+  std::vector<cv::Point> boundary;
+  cv::findNonZero(mask & ~eroded, boundary);
+  for (const LabeledPoint& m : markers) {
+    if (!m.visible || boundary.empty()) continue;
+    ++r->visible_marker_samples;
+    if (!m.on_outline) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (const cv::Point& b : boundary) best = std::min(best, std::hypot(m.p.x - b.x, m.p.y - b.y));
+    tally->marker_distances.push_back(best);
+  }
+}
+
+// Images: deformation and occlusion from the silhouettes, colour and markers from frame and mask, on
+// every `stride`-th frame.
+void CheckImages(const DatasetPaths& paths, const DatasetInfo& info, int stride, const std::vector<StateSample>& state,
+                 const std::vector<std::vector<LabeledPoint>>& markers, TruthReport* r) {
+  const cv::Size image_size(info.width, info.height);
+  const RestShape rest = ReadRestShape(paths, image_size, r);
+  ImageTally tally;
+  for (int i = 0; i < r->frames; i += stride) {
+    const cv::Mat silhouette = ReadMask(paths.Silhouette(i), image_size);
+    const cv::Mat mask = ReadMask(paths.Mask(i), image_size);
+    MeasureDeformationAndOcclusion(i, silhouette, mask, rest, HandOpen(state[i]), &tally, r);
+    const cv::Mat frame = ReadImageOfSize(paths.Frame(i), cv::IMREAD_COLOR, image_size);
+    TallyMaskColour(frame, mask, info.has_grid, &tally);
+    MeasureMarkers(mask, markers[i], &tally, r);
+  }
+  r->max_deformation_frac = r->max_deformation_px / r->rest_width_px;
+  r->mask_color_agreement = tally.total ? double(tally.agree) / tally.total : 0;
+  r->markers = markers.empty() ? 0 : static_cast<int>(markers[0].size());
+  const std::vector<double>& distances = tally.marker_distances;
+  r->on_outline_marker_samples = static_cast<int>(distances.size());
+  if (!distances.empty()) {
+    r->marker_boundary_mean_px = std::accumulate(distances.begin(), distances.end(), 0.0) / distances.size();
+    r->marker_boundary_p95_px = Percentile(distances, 0.95);
+    r->marker_boundary_max_px = Percentile(distances, 1.0);
+  }
+}
+
+}  // namespace
+
 TruthReport CheckTruth(const fs::path& root, int stride) {
   const DatasetPaths paths{root};
   const DatasetInfo info = ReadInfo(paths.Info());
@@ -258,147 +443,11 @@ TruthReport CheckTruth(const fs::path& root, int stride) {
   r.frames = info.frame_count;
   stride = std::max(1, stride);
 
-  // Sensors: strain against true tip force while each finger closes (its motor advancing) in contact:
-  // the hand's strain gauge must follow the squeeze, not the release, when the opening finger can
-  // drag the back of its fingertip over the object.
   const double noise = std::max(1.0, info.calibration.strain_noise_counts);
-  for (int f = 0; f < 3; ++f) {
-    std::vector<double> force, strain, coupled_force, coupled_strain;
-    // One closing alone, up to its peak force: the pooled figure mixes closings of different force
-    // levels and the plateau after the peak. A closing is a run of frames whose motor count rises, so
-    // a stall of the count near breakaway splits it (runs under 5 frames to their peak are skipped).
-    size_t run_begin = 0;  // the current closing's first entry in force / strain
-    r.loading_correlation_min[f] = 1;
-    auto end_run = [&] {
-      const double rho = LoadingCorrelation(std::vector<double>(force.begin() + run_begin, force.end()),
-                                            std::vector<double>(strain.begin() + run_begin, strain.end()));
-      if (!std::isnan(rho)) {
-        r.loading_correlation_min[f] = std::min(r.loading_correlation_min[f], rho);
-        ++r.loadings[f];
-      }
-      run_begin = force.size();
-    };
-    for (int i = 1; i < r.frames; ++i) {
-      const bool closing = sensors[i].finger_counts[f] > sensors[i - 1].finger_counts[f];
-      if (!closing || state[i].contact_force_N[f] <= kContactForce_N) {
-        end_run();
-        continue;
-      }
-      force.push_back(state[i].contact_force_N[f]);
-      strain.push_back(sensors[i].strain_counts[f]);
-      if (!state[i].breakaway[f]) {
-        coupled_force.push_back(state[i].contact_force_N[f]);
-        coupled_strain.push_back(sensors[i].strain_counts[f]);
-      }
-      // A reversal: the tip force rose markedly (10 %) while the strain reading fell beyond noise.
-      if (state[i - 1].contact_force_N[f] > kContactForce_N &&
-          state[i].contact_force_N[f] > 1.1 * state[i - 1].contact_force_N[f] &&
-          sensors[i].strain_counts[f] < sensors[i - 1].strain_counts[f] - 4 * noise) {
-        ++r.strain_reversals[f];
-      }
-    }
-    end_run();
-    if (r.loadings[f] == 0) r.loading_correlation_min[f] = std::numeric_limits<double>::quiet_NaN();
-    r.contact_frames[f] = static_cast<int>(force.size());
-    r.strain_force_correlation[f] = Spearman(force, strain);
-    r.coupled_contact_frames[f] = static_cast<int>(coupled_force.size());
-    r.coupled_strain_force_correlation[f] = Spearman(coupled_force, coupled_strain);
-  }
-
-  // Encoders: on coupled frames the count is the proximal angle times its ratio. Broken away, the
-  // proximal link must hold the angle it had at the first broken-away frame (the last coupled frame
-  // lies up to a frame's travel before the breakaway itself) while the distal link gains.
-  const double cpr = info.calibration.finger_counts_per_motor_rad;
-  std::array<double, 3> proximal_at_break{}, distal_at_break{};
-  for (int i = 0; i < r.frames; ++i) {
-    for (int f = 0; f < 3; ++f) {
-      if (!state[i].breakaway[f]) {
-        const double expected = state[i].proximal_rad[f] * info.calibration.proximal_ratio * cpr;
-        r.encoder_max_error_counts = std::max(r.encoder_max_error_counts, std::fabs(sensors[i].finger_counts[f] - expected));
-        distal_at_break[f] = state[i].distal_rad[f];
-      } else {
-        if (i == 0 || !state[i - 1].breakaway[f]) proximal_at_break[f] = state[i].proximal_rad[f];
-        ++r.breakaway_frames;
-        r.breakaway_proximal_drift_rad = std::max(r.breakaway_proximal_drift_rad, std::fabs(state[i].proximal_rad[f] - proximal_at_break[f]));
-        r.breakaway_distal_gain_rad = std::max(r.breakaway_distal_gain_rad, state[i].distal_rad[f] - distal_at_break[f]);
-      }
-    }
-  }
-
-  // Images: deformation and occlusion from the silhouettes, colour and markers from frame and mask.
-  const cv::Size image_size(info.width, info.height);
-  const cv::Mat rest = ReadMask(paths.Silhouette(0), image_size);
-  const std::vector<cv::Point> rest_contour = geometry::LargestContourChain(rest);
-  const geometry::PixelDistanceMap rest_distance(rest_contour, rest.size());
-  const cv::Rect box = cv::boundingRect(rest);
-  r.rest_width_px = std::min(box.width, box.height);
-  if (r.rest_width_px <= 0) throw InputError(paths.Silhouette(0).string() + ": the object is not in the first frame");
-  double object_hue = -1;
-  long agree = 0, total = 0;
-  std::vector<double> marker_distances;
-  bool squeezed = false;
-  for (int i = 0; i < r.frames; i += stride) {
-    const cv::Mat silhouette = ReadMask(paths.Silhouette(i), image_size);
-    const cv::Mat mask = ReadMask(paths.Mask(i), image_size);
-    // Shape change: the silhouette's contour against the rest contour, rigid motion taken out.
-    const double deformation =
-        RigidlyAlignedHausdorff(geometry::LargestContourChain(silhouette), rest_contour, rest_distance);
-    r.max_deformation_px = std::max(r.max_deformation_px, deformation);
-    const bool open = HandOpen(state[i]);
-    if (deformation > 0.05 * r.rest_width_px) squeezed = true;
-    if (squeezed && open) r.final_deformation_frac = deformation / r.rest_width_px;
-    const double sil_pixels = cv::countNonZero(silhouette);
-    const double hidden = sil_pixels - cv::countNonZero(mask & silhouette);
-    if (sil_pixels > 0 && hidden / sil_pixels > r.max_occlusion_frac) {
-      r.max_occlusion_frac = hidden / sil_pixels;
-      r.max_occlusion_frame = i;
-    }
-    // Colour: hue of the frame under the mask against the object's hue (median of frame 0).
-    const cv::Mat frame = ReadImageOfSize(paths.Frame(i), cv::IMREAD_COLOR, image_size);
-    cv::Mat hsv;
-    cv::cvtColor(frame, hsv, cv::COLOR_BGR2HSV_FULL);
-    if (object_hue < 0) {
-      std::vector<double> hues;
-      for (int y = 0; y < mask.rows; ++y)
-        for (int x = 0; x < mask.cols; ++x)
-          if (mask.at<unsigned char>(y, x) && hsv.at<cv::Vec3b>(y, x)[1] > 60) hues.push_back(hsv.at<cv::Vec3b>(y, x)[0] * 360.0 / 256);
-      object_hue = Percentile(hues, 0.5);
-    }
-    for (int y = 0; y < mask.rows; ++y) {
-      for (int x = 0; x < mask.cols; ++x) {
-        if (!mask.at<unsigned char>(y, x)) continue;
-        const cv::Vec3b p = hsv.at<cv::Vec3b>(y, x);
-        const bool grid_ink = info.has_grid && p[2] < 70;
-        const bool object_colour = p[1] > 40 && HueDistance(p[0] * 360.0 / 256, object_hue) <= kHueTolerance_deg;
-        agree += (grid_ink || object_colour) ? 1 : 0;
-        ++total;
-      }
-    }
-    // Markers: distance of each one on the outline to the nearest boundary pixel centre of the mask;
-    // visible markers that left the outline are only counted.
-    cv::Mat eroded;
-    cv::erode(mask, eroded, cv::Mat());
-    std::vector<cv::Point> boundary;
-    cv::findNonZero(mask & ~eroded, boundary);
-    for (const LabeledPoint& m : markers[i]) {
-      if (!m.visible || boundary.empty()) continue;
-      ++r.visible_marker_samples;
-      if (!m.on_outline) continue;
-      double best = std::numeric_limits<double>::infinity();
-      for (const cv::Point& b : boundary) best = std::min(best, std::hypot(m.p.x - b.x, m.p.y - b.y));
-      marker_distances.push_back(best);
-    }
-  }
-  r.max_deformation_frac = r.max_deformation_px / r.rest_width_px;
-  r.mask_color_agreement = total ? double(agree) / total : 0;
-  r.markers = markers.empty() ? 0 : static_cast<int>(markers[0].size());
-  r.on_outline_marker_samples = static_cast<int>(marker_distances.size());
-  if (!marker_distances.empty()) {
-    r.marker_boundary_mean_px = std::accumulate(marker_distances.begin(), marker_distances.end(), 0.0) / marker_distances.size();
-    r.marker_boundary_p95_px = Percentile(marker_distances, 0.95);
-    r.marker_boundary_max_px = Percentile(marker_distances, 1.0);
-  }
-  MeasureSqueezes(paths, image_size, state, &r);
+  for (int f = 0; f < 3; ++f) CheckFingerStrain(f, noise, sensors, state, &r);
+  CheckEncoders(info, sensors, state, &r);
+  CheckImages(paths, info, stride, state, markers, &r);
+  MeasureSqueezes(paths, cv::Size(info.width, info.height), state, &r);
   return r;
 }
 
