@@ -51,6 +51,20 @@ std::vector<int> SkinSegmentIds(const mjvScene& scene) {
   return ids;
 }
 
+// The depth buffers of a frame's two passes and the hand pixels they give.
+struct FrameDepths {
+  cv::Mat colour_m;      // CV_32F distance along the optical axis, colour pass (everything drawn)
+  cv::Mat silhouette_m;  // CV_32F, the same for the segmentation pass without the hand
+  cv::Mat hand_mask;     // 8-bit, 255 where a hand part lies nearer than the object
+};
+
+HandParameters HandParametersOf(const HandSpec& spec) {
+  HandParameters hp;
+  hp.breakaway_torque_Nm = spec.breakaway_torque_Nm;
+  hp.stall_torque_Nm = spec.stall_torque_Nm;
+  return hp;
+}
+
 // Adds the time since the last lap to one StageTimes field.
 class StageClock {
  public:
@@ -201,6 +215,246 @@ struct Simulator::Impl {
     return points;
   }
 
+  // Compiles the generated world, the included hand and the grid texture from memory.
+  void CompileWorld(const Scene& scene) {
+    std::map<std::string, std::string> files = {{kHandModelFile, ReadFile(DefaultModelsDir() / kHandModelFile)}};
+    if (scene.object.grid) files[kGridTexture] = EncodeGridTexture(scene.object.grid_lines, 512);
+    model = CompileMjcf(kSceneFile, BuildSceneMjcf(scene, kHandModelFile), files, context);
+    m = model.get();
+    data.reset(mj_makeData(m));
+    d = data.get();
+    if (!d) throw SimulationError(context + ": MuJoCo could not allocate mjData");
+  }
+
+  // Ids of the named parts of the compiled world; throws when one is missing.
+  void FindWorldParts() {
+    camera_id = mj_name2id(m, mjOBJ_CAMERA, kTopCamera);
+    object_body = mj_name2id(m, mjOBJ_BODY, kObjectBody);
+    skin_id = m->nskin > 0 ? 0 : -1;
+    background_material = mj_name2id(m, mjOBJ_MATERIAL, "background");
+    light_id = mj_name2id(m, mjOBJ_LIGHT, "overhead");
+    palm_geom = mj_name2id(m, mjOBJ_GEOM, kPalmGeom);
+    if (camera_id < 0 || object_body < 0 || skin_id < 0 || palm_geom < 0) {
+      throw SimulationError(context + ": generated model lacks camera, object, skin or palm geom");
+    }
+    // The composite's element bodies are the object's children, numbered consecutively.
+    object_first_body = object_body + 1;
+    object_end_body = object_first_body;
+    while (object_end_body < m->nbody && m->body_parentid[object_end_body] == object_body) {
+      ++object_end_body;
+    }
+  }
+
+  // Seeded variation between runs: each cycle's peak moves by up to ±1 degree.
+  void JitterScript(const ScriptSpec& scene_script, uint64_t run_seed) {
+    script = scene_script;
+    std::mt19937_64 rng(run_seed ^ 0x5eedf00dULL);
+    std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+    for (CycleSpec& c : script.cycles) c.peak_deg += jitter(rng);
+  }
+
+  // Settle: fingers spread from the start, the object comes to rest on the palm before frame 0.
+  void Settle(double settle_end_s) {
+    hand->ResetSpread(m, d, spread_motor_target);
+    while (d->time < settle_end_s) {
+      hand->SetTargets({0, 0, 0}, spread_motor_target);
+      hand->ApplyControl(m, d);
+      mj_step(m, d);
+      ThrowOnMujocoWarnings(d, context + " while settling");
+    }
+    t0 = d->time;
+    mj_forward(m, d);
+    ResetPhysicsTimers(d);  // the profile covers the frames, not the settling
+    previous_xpos.assign(d->xpos, d->xpos + 3 * m->nbody);
+  }
+
+  // What the two passes draw: no sites, no composite element geoms; the silhouette pass no hand.
+  void SetUpViews() {
+    mjv_defaultOption(&show_all);
+    for (int g = 0; g < mjNGROUP; ++g) show_all.sitegroup[g] = 0;
+    show_all.geomgroup[3] = 0;
+    hide_hand = show_all;
+    hide_hand.geomgroup[kHandGeomGroup] = 0;
+    RequireDepthComparableScene(m, kHandGeomGroup, context);
+  }
+
+  // Markers: skin points on the rest silhouette that the camera sees, spread evenly around it (a
+  // point low on a side wall can project within the tolerance of the rim, under the top face).
+  void PickRimMarkers(const ObjectSpec& object) {
+    object_radius_m = *std::max_element(object.size_m.begin(), object.size_m.end());
+    renderer->UpdateScene(d, camera_id, hide_hand);
+    cv::Mat rest_depth_m;
+    const cv::Mat seg = renderer->Draw(true, nullptr, &rest_depth_m);
+    const cv::Mat silhouette =
+        MaskFromSegmentIds(OffscreenRenderer::DecodeSegmentIds(seg), SkinSegmentIds(renderer->scene()));
+    std::vector<SkinPoint> candidates;
+    std::vector<dataset::Point2> projected;
+    {
+      const std::vector<SkinPoint> all = SkinVerticesAndEdgeThirds();
+      std::vector<double> depth;
+      const std::vector<dataset::Point2> all_projected = ProjectSkinPoints(renderer->scene(), all, &depth);
+      for (size_t i = 0; i < all.size(); ++i) {
+        if (HiddenBySurfaceInFront(rest_depth_m, all_projected[i], depth[i], object_radius_m, camera.fx)) continue;
+        candidates.push_back(all[i]);
+        projected.push_back(all_projected[i]);
+      }
+    }
+    for (int i : SelectRimPoints(projected, silhouette, kMaxMarkers, kRimTolerancePx)) {
+      rim_points.push_back(candidates[i]);
+    }
+    rim_rest_facing_deg = FacingCameraDeg(renderer->scene(), rim_points);
+    const cv::Rect box = cv::boundingRect(silhouette);
+    rest_width_px = std::min(box.width, box.height);
+  }
+
+  // Grid points: top-face skin vertices whose texture coordinate falls on a printed line (from the
+  // rest scene PickRimMarkers rendered).
+  void PickGridPoints(const ObjectSpec& object) {
+    const int adr = m->skin_vertadr[skin_id], num = m->skin_vertnum[skin_id];
+    const float* texcoord = m->skin_texcoord + 2 * m->skin_texcoordadr[skin_id];
+    const int lines = object.grid_lines;
+    const double top_z = renderer->scene().skinvert[3 * adr + 2];
+    double max_z = top_z;
+    for (int v = 0; v < num; ++v) max_z = std::max<double>(max_z, renderer->scene().skinvert[3 * (adr + v) + 2]);
+    for (int v = 0; v < num; ++v) {
+      if (renderer->scene().skinvert[3 * (adr + v) + 2] < max_z - 0.25 * object.element_spacing_m) continue;
+      for (int axis = 0; axis < 2; ++axis) {
+        const double u = texcoord[2 * v + axis] * lines - 0.5;
+        if (std::fabs(u - std::round(u)) < 0.05) {
+          grid_points.push_back({v, v, 0.0f});
+          break;
+        }
+      }
+    }
+  }
+
+  // Steps physics up to the frame at `frame_time` s after frame 0, then computes its exact state.
+  void StepToFrame(double frame_time) {
+    const double dt = m->opt.timestep;
+    while (d->time - t0 < frame_time - 0.5 * dt) Step();
+    const double forward_before_s = d->timer[mjTIMER_FORWARD].duration;
+    mj_forward(m, d);  // kinematics and contact forces at the frame's exact state
+    step_counts.frame_forward_s += d->timer[mjTIMER_FORWARD].duration - forward_before_s;
+  }
+
+  // Lighting drift and background change: smooth functions of the time t since frame 0, s.
+  void VaryAppearance(const Scene& scene, double t) {
+    if (light_id >= 0) {
+      const double k = scene.lighting.intensity *
+                       (1 + scene.lighting.drift_amplitude * std::sin(2 * M_PI * t / scene.lighting.drift_period_s));
+      for (int c = 0; c < 3; ++c) m->light_diffuse[3 * light_id + c] = static_cast<float>(k);
+    }
+    if (background_material >= 0 && scene.background.change) {
+      const double u = std::clamp((t - scene.background.change_start_s) / scene.background.change_duration_s, 0.0, 1.0);
+      for (int c = 0; c < 3; ++c) {
+        m->mat_rgba[4 * background_material + c] =
+            static_cast<float>((1 - u) * scene.background.color[c] + u * scene.background.color2[c]);
+      }
+    }
+  }
+
+  // Exact state and sensors. The sensor model draws its noise in a fixed order: per finger encoder
+  // then strain, then the spread encoder.
+  void MeasureStateAndSensors(int frame, double frame_time, FrameRecord* out) {
+    dataset::StateSample& st = out->state;
+    st = {};
+    st.frame = frame;
+    st.time_s = frame_time;
+    const FingerLoads loads = MeasureFingerLoads(m, d, *hand);
+    const std::array<double, 3> motor = hand->FingerMotorAngles();
+    dataset::SensorSample& sn = out->sensors;
+    sn = {};
+    sn.frame = frame;
+    sn.time_s = frame_time;
+    for (int f = 0; f < 3; ++f) {
+      st.proximal_rad[f] = hand->ProximalAngle(d, f);
+      st.distal_rad[f] = hand->DistalAngle(d, f);
+      st.contact_force_N[f] = loads.tip_force_N[f];
+      st.distal_torque_Nm[f] = loads.distal_torque_Nm[f];
+      st.breakaway[f] = hand->drive(f).broken_away ? 1 : 0;
+      sn.finger_counts[f] = sensors->EncoderCounts(motor[f]);
+      sn.strain_counts[f] = sensors->StrainCounts(loads.distal_torque_Nm[f]);
+    }
+    st.spread_rad = hand->SpreadAngle(d);
+    RecordObjectContacts(&st);
+    sn.spread_counts = sensors->EncoderCounts(hand->SpreadMotorAngle(d));
+    double moved = 0;
+    for (int i = 0; i < 3 * m->nbody; ++i) moved = std::max(moved, std::fabs(d->xpos[i] - previous_xpos[i]));
+    st.motion = frame == 0 || moved > kMotionThreshold_m;
+    previous_xpos.assign(d->xpos, d->xpos + 3 * m->nbody);
+  }
+
+  // The object must stay in the hand: above the palm and near its centre.
+  // On a pedestal the object's centre must also stay above its plate (fallen off it otherwise).
+  void RequireObjectInHand(const PedestalSpec& pedestal, double t) const {
+    const std::array<double, 3> c = ObjectCentre();
+    const double floor_z = pedestal.enabled ? kPalmTopZ + pedestal.height_m : kPalmTopZ;
+    if (c[2] < floor_z || std::hypot(c[0], c[1]) > kEscapeRadius_m) {
+      throw SimulationError(context + ": the object escaped the hand at t = " + std::to_string(t) +
+                            " s (centre at " + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
+                            std::to_string(c[2]) + " m)");
+    }
+  }
+
+  // The segmentation pass without the hand after the colour pass (`depths->colour_m` filled): the
+  // silhouette, the visible mask and its contour. Both passes rasterise the same geoms at the same
+  // pixel centres (no multisampling), so where the object is nearest both depths are equal; a nearer
+  // colour depth can only come from a hand part, the one thing this pass leaves out. That gives the
+  // visible mask and the hand's pixels exactly, without a third pass drawing the hand again.
+  void DrawTruthMasks(FrameDepths* depths, FrameRecord* out) {
+    const std::vector<int> skin_ids = SkinSegmentIds(renderer->scene());
+    const auto is_hand = [&](const mjvGeom& g) {
+      return g.objtype == mjOBJ_GEOM && m->geom_group[g.objid] == kHandGeomGroup;
+    };
+    const cv::Mat sil_ids = OffscreenRenderer::DecodeSegmentIds(renderer->Draw(true, is_hand, &depths->silhouette_m));
+    out->silhouette = MaskFromSegmentIds(sil_ids, skin_ids);
+    depths->hand_mask = depths->colour_m < depths->silhouette_m;
+    out->mask = out->silhouette & ~depths->hand_mask;
+    // truth/contours.csv: the largest visible region's outer boundary, by the rule measurement uses too.
+    out->contour = geometry::ToPoints(geometry::LargestContour(out->mask));
+  }
+
+  // A point is hidden when a hand part (finger, knuckle or palm) drawn at its pixel or a direct
+  // neighbour lies in front of it: the depth test keeps the palm around and under the object, and a
+  // finger behind it, from hiding rim points they only border. It is also hidden when the object's
+  // own surface lies in front of it (a rim point a fingertip dents in under the bulge above it).
+  bool Visible(const FrameDepths& depths, const dataset::Point2& p, double depth) const {
+    const cv::Mat& hand_mask = depths.hand_mask;
+    const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= hand_mask.cols || yy >= hand_mask.rows) return false;
+        if (hand_mask.at<unsigned char>(yy, xx) && depths.colour_m.at<float>(yy, xx) < depth - kOccluderMargin_m) return false;
+      }
+    }
+    return !HiddenBySurfaceInFront(depths.silhouette_m, p, depth, object_radius_m, camera.fx);
+  }
+
+  // The rim markers' pixels, whether each is seen and whether it is still on the outline.
+  void LabelMarkers(const FrameDepths& depths, FrameRecord* out) const {
+    const mjvScene& scn = renderer->scene();
+    out->markers.clear();
+    std::vector<double> depth;
+    const std::vector<dataset::Point2> rim = ProjectSkinPoints(scn, rim_points, &depth);
+    const std::vector<double> facing = FacingCameraDeg(scn, rim_points);
+    for (size_t i = 0; i < rim.size(); ++i) {
+      const bool seen = Visible(depths, rim[i], depth[i]);
+      // A marker stays on the outline while its surface has not turned towards the camera: once it
+      // has (a dented box edge tipping onto the top face, a rolling ball carrying it up), the outline
+      // is formed by other material and the marker lies inside it.
+      const bool on_outline = seen && facing[i] - rim_rest_facing_deg[i] < kOnOutlineTurnDeg;
+      out->markers.push_back({static_cast<int>(i), rim[i], seen, on_outline});
+    }
+  }
+
+  // The grid points' pixels and whether each is seen.
+  void LabelGridPoints(const FrameDepths& depths, FrameRecord* out) const {
+    out->grid.clear();
+    std::vector<double> depth;
+    const std::vector<dataset::Point2> grid = ProjectSkinPoints(renderer->scene(), grid_points, &depth);
+    for (size_t i = 0; i < grid.size(); ++i) out->grid.push_back({static_cast<int>(i), grid[i], Visible(depths, grid[i], depth[i])});
+  }
 };
 
 Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& options)
@@ -213,64 +467,16 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
   s.options.ground_truth = options.ground_truth && options.render;
   s.context = "scene " + scene_.name;
 
-  // Compile the generated world, the included hand and the grid texture from memory.
-  std::map<std::string, std::string> files = {{kHandModelFile, ReadFile(DefaultModelsDir() / kHandModelFile)}};
-  if (scene_.object.grid) files[kGridTexture] = EncodeGridTexture(scene_.object.grid_lines, 512);
-  s.model = CompileMjcf(kSceneFile, BuildSceneMjcf(scene_, kHandModelFile), files, s.context);
-  s.m = s.model.get();
-  s.data.reset(mj_makeData(s.m));
-  s.d = s.data.get();
-  if (!s.d) throw SimulationError(s.context + ": MuJoCo could not allocate mjData");
-
-  HandParameters hp;
-  hp.breakaway_torque_Nm = scene_.hand.breakaway_torque_Nm;
-  hp.stall_torque_Nm = scene_.hand.stall_torque_Nm;
+  s.CompileWorld(scene_);
+  const HandParameters hp = HandParametersOf(scene_.hand);
   s.hand = std::make_unique<BarrettHand>(s.m, hp);
   s.sensors = std::make_unique<SensorModel>(scene_.sensors, seed);
   s.seed = seed;
-  s.camera_id = mj_name2id(s.m, mjOBJ_CAMERA, kTopCamera);
-  s.object_body = mj_name2id(s.m, mjOBJ_BODY, kObjectBody);
-  s.skin_id = s.m->nskin > 0 ? 0 : -1;
-  s.background_material = mj_name2id(s.m, mjOBJ_MATERIAL, "background");
-  s.light_id = mj_name2id(s.m, mjOBJ_LIGHT, "overhead");
-  s.palm_geom = mj_name2id(s.m, mjOBJ_GEOM, kPalmGeom);
-  if (s.camera_id < 0 || s.object_body < 0 || s.skin_id < 0 || s.palm_geom < 0) {
-    throw SimulationError(s.context + ": generated model lacks camera, object, skin or palm geom");
-  }
-  // The composite's element bodies are the object's children, numbered consecutively.
-  s.object_first_body = s.object_body + 1;
-  s.object_end_body = s.object_first_body;
-  while (s.object_end_body < s.m->nbody && s.m->body_parentid[s.object_end_body] == s.object_body) {
-    ++s.object_end_body;
-  }
-
-  // Seeded variation between runs: each cycle's peak moves by up to ±1 degree.
-  s.script = scene_.script;
-  std::mt19937_64 rng(seed ^ 0x5eedf00dULL);
-  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-  for (CycleSpec& c : s.script.cycles) c.peak_deg += jitter(rng);
+  s.FindWorldParts();
+  s.JitterScript(scene_.script, seed);
   s.spread_motor_target = scene_.hand.spread_deg * M_PI / 180.0 * hp.spread_ratio;
-
-  // Settle: fingers spread from the start, the object comes to rest on the palm before frame 0.
-  s.hand->ResetSpread(s.m, s.d, s.spread_motor_target);
-  const double settle_end = scene_.script.settle_s;
-  while (s.d->time < settle_end) {
-    s.hand->SetTargets({0, 0, 0}, s.spread_motor_target);
-    s.hand->ApplyControl(s.m, s.d);
-    mj_step(s.m, s.d);
-    ThrowOnMujocoWarnings(s.d, s.context + " while settling");
-  }
-  s.t0 = s.d->time;
-  mj_forward(s.m, s.d);
-  ResetPhysicsTimers(s.d);  // the profile covers the frames, not the settling
-  s.previous_xpos.assign(s.d->xpos, s.d->xpos + 3 * s.m->nbody);
-
-  mjv_defaultOption(&s.show_all);
-  for (int g = 0; g < mjNGROUP; ++g) s.show_all.sitegroup[g] = 0;
-  s.show_all.geomgroup[3] = 0;
-  s.hide_hand = s.show_all;
-  s.hide_hand.geomgroup[kHandGeomGroup] = 0;
-  RequireDepthComparableScene(s.m, kHandGeomGroup, s.context);
+  s.Settle(scene_.script.settle_s);
+  s.SetUpViews();
 
   // The camera projects the exact state's contact points even when nothing is rendered.
   s.camera = PinholeCamera::FromMujoco(s.d->cam_xpos + 3 * s.camera_id, s.d->cam_xmat + 9 * s.camera_id,
@@ -279,51 +485,8 @@ Simulator::Simulator(const Scene& scene, uint64_t seed, const SimulatorOptions& 
     s.renderer = std::make_unique<OffscreenRenderer>(s.m, scene_.render.width, scene_.render.height);
   }
   if (s.options.ground_truth) {
-    // Markers: skin points on the rest silhouette that the camera sees, spread evenly around it (a
-    // point low on a side wall can project within the tolerance of the rim, under the top face).
-    s.object_radius_m = *std::max_element(scene_.object.size_m.begin(), scene_.object.size_m.end());
-    s.renderer->UpdateScene(s.d, s.camera_id, s.hide_hand);
-    cv::Mat rest_depth_m;
-    const cv::Mat seg = s.renderer->Draw(true, nullptr, &rest_depth_m);
-    const cv::Mat silhouette =
-        MaskFromSegmentIds(OffscreenRenderer::DecodeSegmentIds(seg), SkinSegmentIds(s.renderer->scene()));
-    std::vector<SkinPoint> candidates;
-    std::vector<dataset::Point2> projected;
-    {
-      const std::vector<SkinPoint> all = s.SkinVerticesAndEdgeThirds();
-      std::vector<double> depth;
-      const std::vector<dataset::Point2> all_projected = s.ProjectSkinPoints(s.renderer->scene(), all, &depth);
-      for (size_t i = 0; i < all.size(); ++i) {
-        if (HiddenBySurfaceInFront(rest_depth_m, all_projected[i], depth[i], s.object_radius_m, s.camera.fx)) continue;
-        candidates.push_back(all[i]);
-        projected.push_back(all_projected[i]);
-      }
-    }
-    for (int i : SelectRimPoints(projected, silhouette, kMaxMarkers, kRimTolerancePx)) {
-      s.rim_points.push_back(candidates[i]);
-    }
-    s.rim_rest_facing_deg = s.FacingCameraDeg(s.renderer->scene(), s.rim_points);
-    const cv::Rect box = cv::boundingRect(silhouette);
-    s.rest_width_px = std::min(box.width, box.height);
-    if (scene_.object.grid) {
-      // Grid points: top-face skin vertices whose texture coordinate falls on a printed line.
-      const int adr = s.m->skin_vertadr[s.skin_id], num = s.m->skin_vertnum[s.skin_id];
-      const float* texcoord = s.m->skin_texcoord + 2 * s.m->skin_texcoordadr[s.skin_id];
-      const int lines = scene_.object.grid_lines;
-      const double top_z = s.renderer->scene().skinvert[3 * adr + 2];
-      double max_z = top_z;
-      for (int v = 0; v < num; ++v) max_z = std::max<double>(max_z, s.renderer->scene().skinvert[3 * (adr + v) + 2]);
-      for (int v = 0; v < num; ++v) {
-        if (s.renderer->scene().skinvert[3 * (adr + v) + 2] < max_z - 0.25 * scene_.object.element_spacing_m) continue;
-        for (int axis = 0; axis < 2; ++axis) {
-          const double u = texcoord[2 * v + axis] * lines - 0.5;
-          if (std::fabs(u - std::round(u)) < 0.05) {
-            s.grid_points.push_back({v, v, 0.0f});
-            break;
-          }
-        }
-      }
-    }
+    s.PickRimMarkers(scene_.object);
+    if (scene_.object.grid) s.PickGridPoints(scene_.object);
   }
 }
 
@@ -345,124 +508,27 @@ bool Simulator::Advance(FrameRecord* out, bool render) {
   StageClock stage_clock(&s.stage_times);
   const int frame = s.next_frame++;
   const double frame_time = frame / scene_.render.fps;
-  const double dt = s.m->opt.timestep;
-  while (s.d->time - s.t0 < frame_time - 0.5 * dt) s.Step();
-  const double forward_before_s = s.d->timer[mjTIMER_FORWARD].duration;
-  mj_forward(s.m, s.d);  // kinematics and contact forces at the frame's exact state
-  s.step_counts.frame_forward_s += s.d->timer[mjTIMER_FORWARD].duration - forward_before_s;
-
-  // Lighting drift and background change: smooth functions of time.
+  s.StepToFrame(frame_time);
   const double t = s.d->time - s.t0;
-  if (s.light_id >= 0) {
-    const double k = scene_.lighting.intensity *
-                     (1 + scene_.lighting.drift_amplitude * std::sin(2 * M_PI * t / scene_.lighting.drift_period_s));
-    for (int c = 0; c < 3; ++c) s.m->light_diffuse[3 * s.light_id + c] = static_cast<float>(k);
-  }
-  if (s.background_material >= 0 && scene_.background.change) {
-    const double u = std::clamp((t - scene_.background.change_start_s) / scene_.background.change_duration_s, 0.0, 1.0);
-    for (int c = 0; c < 3; ++c) {
-      s.m->mat_rgba[4 * s.background_material + c] =
-          static_cast<float>((1 - u) * scene_.background.color[c] + u * scene_.background.color2[c]);
-    }
-  }
-
-  // Exact state and sensors.
+  s.VaryAppearance(scene_, t);
   out->frame = frame;
-  dataset::StateSample& st = out->state;
-  st = {};
-  st.frame = frame;
-  st.time_s = frame_time;
-  const FingerLoads loads = MeasureFingerLoads(s.m, s.d, *s.hand);
-  const std::array<double, 3> motor = s.hand->FingerMotorAngles();
-  dataset::SensorSample& sn = out->sensors;
-  sn = {};
-  sn.frame = frame;
-  sn.time_s = frame_time;
-  for (int f = 0; f < 3; ++f) {
-    st.proximal_rad[f] = s.hand->ProximalAngle(s.d, f);
-    st.distal_rad[f] = s.hand->DistalAngle(s.d, f);
-    st.contact_force_N[f] = loads.tip_force_N[f];
-    st.distal_torque_Nm[f] = loads.distal_torque_Nm[f];
-    st.breakaway[f] = s.hand->drive(f).broken_away ? 1 : 0;
-    sn.finger_counts[f] = s.sensors->EncoderCounts(motor[f]);
-    sn.strain_counts[f] = s.sensors->StrainCounts(loads.distal_torque_Nm[f]);
-  }
-  st.spread_rad = s.hand->SpreadAngle(s.d);
-  s.RecordObjectContacts(&st);
-  sn.spread_counts = s.sensors->EncoderCounts(s.hand->SpreadMotorAngle(s.d));
-  double moved = 0;
-  for (int i = 0; i < 3 * s.m->nbody; ++i) moved = std::max(moved, std::fabs(s.d->xpos[i] - s.previous_xpos[i]));
-  st.motion = frame == 0 || moved > kMotionThreshold_m;
-  s.previous_xpos.assign(s.d->xpos, s.d->xpos + 3 * s.m->nbody);
-
-  // The object must stay in the hand: above the palm and near its centre.
-  // On a pedestal the object's centre must also stay above its plate (fallen off it otherwise).
-  const std::array<double, 3> c = s.ObjectCentre();
-  const double floor_z = scene_.pedestal.enabled ? kPalmTopZ + scene_.pedestal.height_m : kPalmTopZ;
-  if (c[2] < floor_z || std::hypot(c[0], c[1]) > kEscapeRadius_m) {
-    throw SimulationError(s.context + ": the object escaped the hand at t = " + std::to_string(t) +
-                          " s (centre at " + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
-                          std::to_string(c[2]) + " m)");
-  }
-
+  s.MeasureStateAndSensors(frame, frame_time, out);
+  s.RequireObjectInHand(scene_.pedestal, t);
   stage_clock.Lap(&StageTimes::physics_s);
   if (!s.options.render || !render) return true;
-  // One scene update per frame, drawn twice: the colour frame, then a segmentation pass without the
-  // hand (silhouette). Both keep their depth. The passes rasterise the same geoms at the same pixel
-  // centres (no multisampling), so where the object is nearest both depths are equal; a nearer colour
-  // depth can only come from a hand part, the one thing the second pass leaves out. That gives the
-  // visible mask and the hand's pixels exactly, without a third pass drawing the hand again.
+
+  // One scene update per frame, drawn twice: the colour frame, then (for truth) a segmentation pass
+  // without the hand. Both keep their depth.
   s.renderer->UpdateScene(s.d, s.camera_id, s.show_all);
-  cv::Mat depth_m;
-  out->image = s.renderer->Draw(false, nullptr, s.options.ground_truth ? &depth_m : nullptr);
+  FrameDepths depths;
+  out->image = s.renderer->Draw(false, nullptr, s.options.ground_truth ? &depths.colour_m : nullptr);
   // The camera's own effects touch the colour frame only; truth below comes from the scene itself.
   ApplyCameraModel(scene_.camera_model, out->state.time_s, s.seed, out->frame, &out->image);
   stage_clock.Lap(&StageTimes::render_s);
   if (!s.options.ground_truth) return true;
-  const mjvScene& scn = s.renderer->scene();
-  const std::vector<int> skin_ids = SkinSegmentIds(scn);
-  const auto is_hand = [&](const mjvGeom& g) {
-    return g.objtype == mjOBJ_GEOM && s.m->geom_group[g.objid] == kHandGeomGroup;
-  };
-  cv::Mat silhouette_depth_m;
-  const cv::Mat sil_ids = OffscreenRenderer::DecodeSegmentIds(s.renderer->Draw(true, is_hand, &silhouette_depth_m));
-  out->silhouette = MaskFromSegmentIds(sil_ids, skin_ids);
-  const cv::Mat hand_mask = depth_m < silhouette_depth_m;
-  out->mask = out->silhouette & ~hand_mask;
-  // truth/contours.csv: the largest visible region's outer boundary, by the rule measurement uses too.
-  out->contour = geometry::ToPoints(geometry::LargestContour(out->mask));
-
-  // A point is hidden when a hand part (finger, knuckle or palm) drawn at its pixel or a direct
-  // neighbour lies in front of it: the depth test keeps the palm around and under the object, and a
-  // finger behind it, from hiding rim points they only border. It is also hidden when the object's
-  // own surface lies in front of it (a rim point a fingertip dents in under the bulge above it).
-  auto visible = [&](const dataset::Point2& p, double depth) {
-    const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= hand_mask.cols || yy >= hand_mask.rows) return false;
-        if (hand_mask.at<unsigned char>(yy, xx) && depth_m.at<float>(yy, xx) < depth - kOccluderMargin_m) return false;
-      }
-    }
-    return !HiddenBySurfaceInFront(silhouette_depth_m, p, depth, s.object_radius_m, s.camera.fx);
-  };
-  out->markers.clear();
-  std::vector<double> depth;
-  const std::vector<dataset::Point2> rim = s.ProjectSkinPoints(scn, s.rim_points, &depth);
-  const std::vector<double> facing = s.FacingCameraDeg(scn, s.rim_points);
-  for (size_t i = 0; i < rim.size(); ++i) {
-    const bool seen = visible(rim[i], depth[i]);
-    // A marker stays on the outline while its surface has not turned towards the camera: once it
-    // has (a dented box edge tipping onto the top face, a rolling ball carrying it up), the outline
-    // is formed by other material and the marker lies inside it.
-    const bool on_outline = seen && facing[i] - s.rim_rest_facing_deg[i] < kOnOutlineTurnDeg;
-    out->markers.push_back({static_cast<int>(i), rim[i], seen, on_outline});
-  }
-  out->grid.clear();
-  depth.clear();
-  const std::vector<dataset::Point2> grid = s.ProjectSkinPoints(scn, s.grid_points, &depth);
-  for (size_t i = 0; i < grid.size(); ++i) out->grid.push_back({static_cast<int>(i), grid[i], visible(grid[i], depth[i])});
+  s.DrawTruthMasks(&depths, out);
+  s.LabelMarkers(depths, out);
+  s.LabelGridPoints(depths, out);
   stage_clock.Lap(&StageTimes::truth_s);
   return true;
 }
