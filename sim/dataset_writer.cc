@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 
 #include "common/atomic_output.h"
 #include "common/background_consumer.h"
@@ -190,6 +192,137 @@ void CheckSavedFrames(const AtomicOutputDir& out, const Checkpoint& checkpoint) 
   }
 }
 
+// --resume without a staging folder: true when `out_dir` already holds this run's complete dataset.
+// A non-empty folder that is neither a dataset nor has an interrupted run beside it cannot be resumed.
+bool ResumeFindsCompleteDataset(const Scene& scene, const GenerateOptions& options, const fs::path& staging_path) {
+  std::error_code ec;
+  if (!options.resume || fs::exists(staging_path, ec)) return false;
+  if (IsCompleteDatasetOf(options.out_dir, scene, options)) return true;
+  if (fs::is_directory(options.out_dir, ec) && !fs::is_empty(options.out_dir, ec) && !options.force) {
+    throw InputError("--resume: output folder " + options.out_dir.string() +
+                     " is not empty and there is no dataset or interrupted run to resume in it (use --force "
+                     "to replace it)");
+  }
+  return false;
+}
+
+// A staging folder left by an interrupted run: continue it (resume, same inputs) or start over. Returns
+// the checkpoint to continue from; `discarded_frames` gets the frames of a run started over.
+std::optional<Checkpoint> TakeOverStaging(AtomicOutputDir* out, const json& run, bool resume, int* discarded_frames) {
+  std::optional<Checkpoint> checkpoint;
+  if (!out->found_existing()) return checkpoint;
+  checkpoint = ReadCheckpoint(out->staging());
+  if (checkpoint && resume && checkpoint->run != run) {
+    out->Keep();  // someone else's interrupted run stays where it is
+    throw InputError("--resume: " + out->staging().string() + " holds an interrupted run of other inputs (" +
+                     Describe(checkpoint->run) + "; asked " + Describe(run) +
+                     "): rerun with the same options, or without --resume to start over");
+  }
+  if (!resume || !checkpoint) {
+    *discarded_frames = checkpoint ? checkpoint->frames_done : 0;
+    checkpoint.reset();
+    out->ClearStaging();
+  }
+  return checkpoint;
+}
+
+// The files a run streams into the staging folder, frame by frame.
+struct DatasetStreams {
+  std::vector<std::unique_ptr<CsvStream>> csv;  // in StreamedCsvs() order: sensors, contours, markers, grid
+  CsvStream manifest;                           // each frame's three images as they are written
+};
+
+// Creates the image folders and opens the streams: new files, or (`checkpoint`) the interrupted run's
+// cut back to where its checkpoint says they end, once its saved frames are checked.
+DatasetStreams OpenStreams(const AtomicOutputDir& out, const Checkpoint* checkpoint) {
+  for (const char* dir : {"frames", "truth/mask", "truth/silhouette"}) fs::create_directories(out.staging() / dir);
+  std::vector<std::unique_ptr<CsvStream>> csv;
+  for (const auto& [file, header] : StreamedCsvs()) {
+    csv.push_back(checkpoint ? std::make_unique<CsvStream>(out.staging() / file, checkpoint->bytes.at(file))
+                             : std::make_unique<CsvStream>(out.staging() / file, header));
+  }
+  // The manifest streams like the CSVs; it is checked before it is cut.
+  const fs::path manifest_path = out.staging() / dataset::kManifestFile;
+  if (checkpoint) CheckSavedFrames(out, *checkpoint);
+  return {std::move(csv), checkpoint ? CsvStream(manifest_path, checkpoint->bytes.at(dataset::kManifestFile))
+                                     : CsvStream(manifest_path, "")};
+}
+
+// Resume: replay the saved frames' physics without rendering (the sensor noise draws too) and check
+// that it reproduces the saved sensor rows. Returns false when `stopped` asks to stop first.
+bool ReplaySavedFrames(int first_frame, const AtomicOutputDir& out, const std::function<bool()>& stopped,
+                       Simulator* sim, FrameRecord* rec, std::vector<dataset::StateSample>* states) {
+  std::string replayed = StreamedCsvs()[0].second + '\n';
+  for (int f = 0; f < first_frame; ++f) {
+    if (stopped()) return false;
+    if (!sim->Replay(rec)) throw SimulationError(out.staging().string() + ": checkpoint beyond the last frame");
+    replayed += SensorRow(rec->sensors);
+    states->push_back(rec->state);
+  }
+  if (replayed != ReadFile(dataset::DatasetPaths{out.staging()}.Sensors())) {
+    // Not continuable by this build (another softbench version?): the staging folder goes.
+    throw SimulationError(out.staging().string() + ": replaying the " + std::to_string(first_frame) +
+                          " saved frames did not reproduce their sensors.csv rows (written by another "
+                          "softbench build?); the interrupted run was removed, rerun without --resume");
+  }
+  return true;
+}
+
+// One frame's three images, each with its manifest line, and its rows of the streamed CSVs.
+void WriteFrameFiles(const FrameRecord& rec, const dataset::DatasetPaths& paths, DatasetStreams* streams) {
+  const int f = rec.frame;
+  const std::string name = dataset::FrameFileName(f);
+  using dataset::PngKind;
+  CsvStream& manifest = streams->manifest;
+  manifest.Line(dataset::ManifestLine("frames/" + name, WriteDatasetPng(paths.Frame(f), rec.image, PngKind::kFrame)));
+  manifest.Line(dataset::ManifestLine("truth/mask/" + name, WriteDatasetPng(paths.Mask(f), rec.mask, PngKind::kMask)));
+  manifest.Line(dataset::ManifestLine("truth/silhouette/" + name,
+                                      WriteDatasetPng(paths.Silhouette(f), rec.silhouette, PngKind::kMask)));
+  CsvStream& sensors = *streams->csv[0];
+  CsvStream& contours = *streams->csv[1];
+  CsvStream& markers = *streams->csv[2];
+  CsvStream& grid = *streams->csv[3];
+  sensors.Line(SensorRow(rec.sensors));
+  for (const dataset::Point2& p : rec.contour) contours.Row({double(f), p.x, p.y});
+  for (const dataset::LabeledPoint& m : rec.markers) {
+    markers.Row({double(f), double(m.id), m.p.x, m.p.y, m.visible ? 1.0 : 0.0, m.on_outline ? 1.0 : 0.0});
+  }
+  for (const dataset::LabeledPoint& g : rec.grid) grid.Row({double(f), double(g.id), g.p.x, g.p.y, g.visible ? 1.0 : 0.0});
+}
+
+// Checkpoint: the frames before `frames_done` have their images written and their rows flushed;
+// record where the CSVs end.
+void WriteCheckpoint(const fs::path& staging, const json& run, int frames_done, DatasetStreams* streams) {
+  json bytes;
+  for (size_t i = 0; i < streams->csv.size(); ++i) bytes[StreamedCsvs()[i].first] = streams->csv[i]->Flush();
+  bytes[dataset::kManifestFile] = streams->manifest.Flush();
+  WriteFileAtomically(staging / kCheckpointFile,
+                      json{{"run", run}, {"frames_done", frames_done}, {"bytes", bytes}}.dump() + "\n");
+}
+
+// After the last frame: the state file, dataset.json and the manifest's last lines, then the commit.
+void CompleteDataset(const Simulator& sim, uint64_t seed, const std::vector<dataset::StateSample>& states,
+                     DatasetStreams* streams, AtomicOutputDir* out) {
+  const dataset::DatasetPaths paths{out->staging()};
+  for (auto& c : streams->csv) c->Close();
+  WriteFileAtomically(paths.State(), dataset::StateToCsv(states));
+  dataset::DatasetInfo info = sim.Info();
+  info.seed = seed;
+  // The checkpoint goes, then dataset.json and the manifest's last lines (the staging folder becomes
+  // the dataset only at Commit, so a run killed before it is never taken for a complete one).
+  std::error_code ec;
+  fs::remove(out->staging() / kCheckpointFile, ec);
+  WriteFileAtomically(paths.Info(), dataset::InfoToJson(info));
+  CsvStream& manifest = streams->manifest;
+  for (const auto& [file, header] : StreamedCsvs()) {
+    manifest.Line(dataset::ManifestLine(file, dataset::Sha256OfFile(out->staging() / file)));
+  }
+  manifest.Line(dataset::ManifestLine("truth/state.csv", dataset::Sha256OfFile(paths.State())));
+  manifest.Line(dataset::ManifestLine("dataset.json", dataset::Sha256OfFile(paths.Info())));
+  manifest.Close();
+  out->Commit();
+}
+
 }  // namespace
 
 std::string RunId(const std::string& scene_file_text, const Scene& s, uint64_t seed) {
@@ -223,65 +356,26 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   GenerateSummary summary;
   summary.total_frames = scene.render.frames;
   const fs::path staging_path = AtomicOutputDir::ResumableStaging(options.out_dir);
-  std::error_code ec;
 
-  // Resuming a run that already finished: nothing to do. A non-empty folder that is neither a dataset
-  // nor has an interrupted run beside it cannot be resumed.
-  if (options.resume && !fs::exists(staging_path, ec)) {
-    if (IsCompleteDatasetOf(options.out_dir, scene, options)) {
-      summary.status = GenerateStatus::kAlreadyComplete;
-      summary.frames = scene.render.frames;
-      return summary;
-    }
-    if (fs::is_directory(options.out_dir, ec) && !fs::is_empty(options.out_dir, ec) && !options.force) {
-      throw InputError("--resume: output folder " + options.out_dir.string() +
-                       " is not empty and there is no dataset or interrupted run to resume in it (use --force "
-                       "to replace it)");
-    }
+  // Resuming a run that already finished: nothing to do.
+  if (ResumeFindsCompleteDataset(scene, options, staging_path)) {
+    summary.status = GenerateStatus::kAlreadyComplete;
+    summary.frames = scene.render.frames;
+    return summary;
   }
   AtomicOutputDir out(options.out_dir, options.force, StagingMode::kResumable);
   summary.staging = out.staging();
   const json run = RunDescription(scene, options);
-
-  // A staging folder left by an interrupted run: continue it (resume, same inputs) or start over.
-  std::optional<Checkpoint> checkpoint;
-  if (out.found_existing()) {
-    checkpoint = ReadCheckpoint(out.staging());
-    if (checkpoint && options.resume && checkpoint->run != run) {
-      out.Keep();  // someone else's interrupted run stays where it is
-      throw InputError("--resume: " + out.staging().string() + " holds an interrupted run of other inputs (" +
-                       Describe(checkpoint->run) + "; asked " + Describe(run) +
-                       "): rerun with the same options, or without --resume to start over");
-    }
-    if (!options.resume || !checkpoint) {
-      summary.discarded_frames = checkpoint ? checkpoint->frames_done : 0;
-      checkpoint.reset();
-      out.ClearStaging();
-    }
-  }
+  const std::optional<Checkpoint> checkpoint = TakeOverStaging(&out, run, options.resume, &summary.discarded_frames);
   const int first_frame = checkpoint ? checkpoint->frames_done : 0;
   summary.resumed_from = first_frame;
 
   Simulator sim(scene, options.seed);
-  dataset::DatasetPaths paths{out.staging()};
-  for (const char* dir : {"frames", "truth/mask", "truth/silhouette"}) fs::create_directories(out.staging() / dir);
-  std::vector<std::unique_ptr<CsvStream>> csv;  // in StreamedCsvs() order
-  for (const auto& [file, header] : StreamedCsvs()) {
-    csv.push_back(checkpoint ? std::make_unique<CsvStream>(out.staging() / file, checkpoint->bytes.at(file))
-                             : std::make_unique<CsvStream>(out.staging() / file, header));
-  }
-  // The manifest streams like the CSVs: each frame's three images as they are written.
-  const fs::path manifest_path = out.staging() / dataset::kManifestFile;
-  if (checkpoint) CheckSavedFrames(out, *checkpoint);
-  CsvStream manifest = checkpoint ? CsvStream(manifest_path, checkpoint->bytes.at(dataset::kManifestFile))
-                                  : CsvStream(manifest_path, "");
-  CsvStream& sensors = *csv[0];
-  CsvStream& contours = *csv[1];
-  CsvStream& markers = *csv[2];
-  CsvStream& grid = *csv[3];
+  const dataset::DatasetPaths paths{out.staging()};
+  DatasetStreams streams = OpenStreams(out, checkpoint ? &*checkpoint : nullptr);
   std::vector<dataset::StateSample> states;
   states.reserve(scene.render.frames);
-  auto stopped = [&] { return options.stop && options.stop->load(); };
+  const std::function<bool()> stopped = [&] { return options.stop && options.stop->load(); };
   auto interrupted = [&](int frames_saved) {
     out.Keep();
     summary.status = GenerateStatus::kInterrupted;
@@ -290,23 +384,10 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
     return summary;
   };
 
-  // Resume: replay the saved frames' physics without rendering (the sensor noise draws too) and check
-  // that it reproduces the saved sensor rows, then carry on from the first unsaved frame.
+  // Resume: carry on from the first unsaved frame once the saved ones replay as they were.
   FrameRecord rec;
-  if (first_frame > 0) {
-    std::string replayed = StreamedCsvs()[0].second + '\n';
-    for (int f = 0; f < first_frame; ++f) {
-      if (stopped()) return interrupted(first_frame);
-      if (!sim.Replay(&rec)) throw SimulationError(out.staging().string() + ": checkpoint beyond the last frame");
-      replayed += SensorRow(rec.sensors);
-      states.push_back(rec.state);
-    }
-    if (replayed != ReadFile(paths.Sensors())) {
-      // Not continuable by this build (another softbench version?): the staging folder goes.
-      throw SimulationError(out.staging().string() + ": replaying the " + std::to_string(first_frame) +
-                            " saved frames did not reproduce their sensors.csv rows (written by another "
-                            "softbench build?); the interrupted run was removed, rerun without --resume");
-    }
+  if (first_frame > 0 && !ReplaySavedFrames(first_frame, out, stopped, &sim, &rec, &states)) {
+    return interrupted(first_frame);
   }
 
   // Frames are encoded, hashed and written on a second thread while this one simulates and renders
@@ -315,28 +396,10 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   ProgressBar bar(scene.render.frames, options.label.empty() ? "generate " + scene.name : options.label);
   int frames_saved = first_frame;
   auto write_frame = [&](FrameRecord& rec) {
-    const int f = rec.frame;
-    const std::string name = dataset::FrameFileName(f);
-    using dataset::PngKind;
-    manifest.Line(dataset::ManifestLine("frames/" + name, WriteDatasetPng(paths.Frame(f), rec.image, PngKind::kFrame)));
-    manifest.Line(dataset::ManifestLine("truth/mask/" + name, WriteDatasetPng(paths.Mask(f), rec.mask, PngKind::kMask)));
-    manifest.Line(dataset::ManifestLine("truth/silhouette/" + name,
-                                        WriteDatasetPng(paths.Silhouette(f), rec.silhouette, PngKind::kMask)));
-    sensors.Line(SensorRow(rec.sensors));
-    for (const dataset::Point2& p : rec.contour) contours.Row({double(f), p.x, p.y});
-    for (const dataset::LabeledPoint& m : rec.markers) {
-      markers.Row({double(f), double(m.id), m.p.x, m.p.y, m.visible ? 1.0 : 0.0, m.on_outline ? 1.0 : 0.0});
-    }
-    for (const dataset::LabeledPoint& g : rec.grid) grid.Row({double(f), double(g.id), g.p.x, g.p.y, g.visible ? 1.0 : 0.0});
+    WriteFrameFiles(rec, paths, &streams);
     states.push_back(rec.state);
-
-    // Checkpoint: this frame's images are written and its rows flushed; record where the CSVs end.
-    json bytes;
-    for (size_t i = 0; i < csv.size(); ++i) bytes[StreamedCsvs()[i].first] = csv[i]->Flush();
-    bytes[dataset::kManifestFile] = manifest.Flush();
-    WriteFileAtomically(out.staging() / kCheckpointFile,
-                        json{{"run", run}, {"frames_done", f + 1}, {"bytes", bytes}}.dump() + "\n");
-    frames_saved = f + 1;
+    WriteCheckpoint(out.staging(), run, rec.frame + 1, &streams);
+    frames_saved = rec.frame + 1;
     if (options.progress) bar.Update(frames_saved);
   };
   {
@@ -352,21 +415,7 @@ GenerateSummary GenerateDataset(const Scene& scene, const GenerateOptions& optio
   }
   if (frames_saved < scene.render.frames) return interrupted(frames_saved);
   if (options.progress) bar.Finish();
-  for (auto& c : csv) c->Close();
-  WriteFileAtomically(paths.State(), dataset::StateToCsv(states));
-  dataset::DatasetInfo info = sim.Info();
-  info.seed = options.seed;
-  // The checkpoint goes, then dataset.json and the manifest's last lines (the staging folder becomes
-  // the dataset only at Commit, so a run killed before it is never taken for a complete one).
-  fs::remove(out.staging() / kCheckpointFile, ec);
-  WriteFileAtomically(paths.Info(), dataset::InfoToJson(info));
-  for (const auto& [file, header] : StreamedCsvs()) {
-    manifest.Line(dataset::ManifestLine(file, dataset::Sha256OfFile(out.staging() / file)));
-  }
-  manifest.Line(dataset::ManifestLine("truth/state.csv", dataset::Sha256OfFile(paths.State())));
-  manifest.Line(dataset::ManifestLine("dataset.json", dataset::Sha256OfFile(paths.Info())));
-  manifest.Close();
-  out.Commit();
+  CompleteDataset(sim, options.seed, states, &streams, &out);
 
   summary.frames = scene.render.frames;
   summary.rest_width_px = sim.RestWidthPx();
