@@ -40,23 +40,25 @@ using learning::ContourModel;
 
 // ---- train -------------------------------------------------------------------------------------
 
+// The command line's defaults where they differ from the library's: a run to convergence.
+learning::TrainOptions CommandLineTrainOptions() {
+  learning::TrainOptions o;
+  o.scg.max_epochs = 20000;
+  o.min_input_span = 50;
+  return o;
+}
+
 struct TrainFlags {
   std::string dataset;
   std::string track;
   std::string grid;
-  int hidden = 40;
-  int epochs = 20000;
-  double goal = 0;
   std::string split = "random";
-  uint64_t seed = 1;
-  int early_stop = 0;
+  uint64_t seed = 1;  // of the split and the initial weights
   bool allow_constant = false;
   int skip_cycles = 0;
-  double min_output_span = 1.0;
-  double min_input_span = 50;
   std::string resample = "none";
-  int resample_points = 64;
-  int contour_nodes = 0;
+  learning::ResampleRequest resampling;  // its points and contour nodes; the mode from `resample`
+  learning::TrainOptions options = CommandLineTrainOptions();
   std::string out;
 };
 
@@ -84,10 +86,8 @@ void RunTrain(const TrainFlags& flags) {
   // at random, or by whole squeeze cycles (a truly unseen test set).
   const fs::path track_path = ResolveTrack(flags);
   const fs::path grid_path = flags.grid.empty() ? fs::path() : ResolveInDataset(flags, flags.grid);
-  learning::ResampleRequest resample;
+  learning::ResampleRequest resample = flags.resampling;
   resample.mode = learning::ParseResampleMode(flags.resample);
-  resample.points = flags.resample_points;
-  resample.contour_nodes = flags.contour_nodes;
   const learning::TrainTestSets sets =
       learning::LoadTrainTestSets(flags.dataset, track_path, learning::ParseSplitMode(flags.split),
                                   flags.seed, learning::kTestFraction, grid_path, flags.skip_cycles, resample);
@@ -95,14 +95,8 @@ void RunTrain(const TrainFlags& flags) {
   const learning::SampleSet& train = sets.train;
   const learning::SampleSet& test = sets.test;
 
-  learning::TrainOptions options;
-  options.hidden = flags.hidden;
+  learning::TrainOptions options = flags.options;
   options.seed = flags.seed;
-  options.scg.max_epochs = flags.epochs;
-  options.scg.goal_error = flags.goal;
-  options.scg.max_test_failures = flags.early_stop;
-  options.min_output_span_px = flags.min_output_span;
-  options.min_input_span = flags.min_input_span;
   options.constant_policy = flags.allow_constant ? learning::ConstantVariablePolicy::kMapToHalf
                                                  : learning::ConstantVariablePolicy::kReject;
   options.Validate();
@@ -124,7 +118,7 @@ void RunTrain(const TrainFlags& flags) {
   }
 
   // Train with a progress bar showing the current errors.
-  ProgressBar bar(flags.epochs, "train");
+  ProgressBar bar(options.scg.max_epochs, "train");
   const learning::ScgMonitor monitor = [&](const learning::ScgProgress& p) {
     if (p.epoch % 25 == 0) bar.Update(p.epoch, "mse train " + Sci(p.train_error) + " test " + Sci(p.test_error));
     return true;
@@ -158,7 +152,7 @@ void RunTrain(const TrainFlags& flags) {
     if (r.input_nodes > r.contour_nodes) std::printf(", %d grid nodes passed through", r.input_nodes - r.contour_nodes);
     std::printf("\n");
   }
-  std::printf("network: 6 -> %d tanh -> %d linear; %d epochs (%s), %.1f s\n", flags.hidden,
+  std::printf("network: 6 -> %d tanh -> %d linear; %d epochs (%s), %.1f s\n", options.hidden,
               2 * model.node_count, model.training.epochs, model.training.status.c_str(),
               model.training.seconds);
   std::printf("train MSE %s, test MSE %s (normalised outputs); RMS error %.2f px train, %.2f px test\n",
@@ -318,11 +312,11 @@ void AddLearningCommands(CLI::App& app) {
   train->add_option("--grid", train_flags->grid,
                     "Grid points appended to every frame as extra nodes (frame,id,x,y,visible, e.g. a "
                     "simulated dataset's truth/grid.csv, or a track.csv of grid nodes)");
-  train->add_option("--hidden", train_flags->hidden, "Hidden tanh units (paper: 30-50)")
+  train->add_option("--hidden", train_flags->options.hidden, "Hidden tanh units (paper: 30-50)")
       ->capture_default_str();
-  train->add_option("--epochs", train_flags->epochs, "Maximum SCG epochs (full-batch iterations)")
+  train->add_option("--epochs", train_flags->options.scg.max_epochs, "Maximum SCG epochs (full-batch iterations)")
       ->capture_default_str();
-  train->add_option("--goal", train_flags->goal,
+  train->add_option("--goal", train_flags->options.scg.goal_error,
                     "Stop once the training MSE (normalised outputs) is at most this; 0 = run all epochs")
       ->capture_default_str();
   train->add_option("--split", train_flags->split,
@@ -331,7 +325,7 @@ void AddLearningCommands(CLI::App& app) {
       ->capture_default_str();
   train->add_option("--seed", train_flags->seed, "Seed of the split and the initial weights")
       ->capture_default_str();
-  train->add_option("--early-stop", train_flags->early_stop,
+  train->add_option("--early-stop", train_flags->options.scg.max_test_failures,
                     "Stop when the test MSE has not improved for this many epochs and keep the best "
                     "weights; 0 = off")
       ->capture_default_str();
@@ -343,13 +337,13 @@ void AddLearningCommands(CLI::App& app) {
                     "its rest pose after the first squeeze is not the one before)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  train->add_option("--min-output-span", train_flags->min_output_span,
+  train->add_option("--min-output-span", train_flags->options.min_output_span_px,
                     "Normalise a contour coordinate whose training range is narrower than this many px as "
                     "if it were this wide (0 = plain min-max: sub-pixel jitter of still nodes then dominates "
                     "the MSE)")
       ->check(CLI::Range(0.0, 1e5))
       ->capture_default_str();
-  train->add_option("--min-input-span", train_flags->min_input_span,
+  train->add_option("--min-input-span", train_flags->options.min_input_span,
                     "Normalise an input whose training range is narrower than this many counts as if it were "
                     "this wide (a strain gauge that never touches reads offset + noise, ~10 counts; 0 = plain "
                     "min-max, which spreads that noise over the whole input range)")
@@ -363,10 +357,10 @@ void AddLearningCommands(CLI::App& app) {
                     "compare resamples its references the same way")
       ->check(CLI::IsMember({"none", "angle", "arc"}))
       ->capture_default_str();
-  train->add_option("--resample-points", train_flags->resample_points, "Resampled contour nodes (with --resample)")
+  train->add_option("--resample-points", train_flags->resampling.points, "Resampled contour nodes (with --resample)")
       ->check(CLI::Range(3, 100000))
       ->capture_default_str();
-  train->add_option("--contour-nodes", train_flags->contour_nodes,
+  train->add_option("--contour-nodes", train_flags->resampling.contour_nodes,
                     "With --resample: the first N track nodes lie on the contour, the rest (grid points) are "
                     "passed through; 0 = every node of the track file")
       ->check(CLI::NonNegativeNumber)
