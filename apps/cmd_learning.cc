@@ -29,6 +29,7 @@
 #include "learning/prediction_io.h"
 #include "learning/samples.h"
 #include "learning/training_data.h"
+#include "learning/training_report.h"
 #include "report/overlay_image.h"
 
 namespace softbench::apps {
@@ -138,40 +139,7 @@ void RunTrain(const TrainFlags& flags) {
   model.resampling = sets.resampling;
   learning::SaveModel(out, model);
 
-  std::printf("samples: %d train, %d test (split %s, seed %llu); %d lost frames skipped", train.size(),
-              test.size(), flags.split.c_str(), static_cast<unsigned long long>(flags.seed),
-              sets.lost_frames);
-  if (flags.skip_cycles > 0) {
-    std::printf(", %d frames of the first %d squeeze cycle(s) left out", sets.skipped_frames, flags.skip_cycles);
-  }
-  std::printf("\n");
-  if (sets.resampling.enabled()) {
-    const learning::ContourResampling& r = sets.resampling;
-    std::printf("contours resampled (%s): %d of %d track nodes -> %d nodes about the centre (%.2f, %.2f) px",
-                learning::ToString(r.mode), r.contour_nodes, r.input_nodes, r.points, r.centre_x, r.centre_y);
-    if (r.input_nodes > r.contour_nodes) std::printf(", %d grid nodes passed through", r.input_nodes - r.contour_nodes);
-    std::printf("\n");
-  }
-  std::printf("network: 6 -> %d tanh -> %d linear; %d epochs (%s), %.1f s\n", options.hidden,
-              2 * model.node_count, model.training.epochs, model.training.status.c_str(),
-              model.training.seconds);
-  std::printf("train MSE %s, test MSE %s (normalised outputs); RMS error %.2f px train, %.2f px test\n",
-              Sci(model.training.train_mse).c_str(), Sci(model.training.test_mse).c_str(),
-              learning::RmsErrorPx(model, train), learning::RmsErrorPx(model, test));
-  // What the data allow: contours of (nearly) the same inputs that disagree cannot all be fitted.
-  // An upper estimate of the noise: it includes the contour's change across the pairs' input distances,
-  // so it is given at three radii; where it does not fall as the radius shrinks, it is noise or history
-  // (no function of the six inputs fits below it), where it does, the smallest radius is the closer one.
-  bool header = false;
-  for (const double radius : {0.02, 0.01, 0.005}) {
-    const learning::RepeatabilityFloor floor = learning::EstimateRepeatabilityFloor(model, sets.all, radius);
-    if (floor.pairs == 0) continue;
-    std::printf("%s%d pairs within %g: MSE %s (RMS %.2f px)", header ? "; " : "repeatability floor (upper estimate: pairs "
-                "of samples with inputs within r, normalised): ", floor.pairs, radius, Sci(floor.normalized_mse).c_str(),
-                floor.rms_px);
-    header = true;
-  }
-  if (header) std::printf("\n");
+  std::fputs(learning::TrainingReport(sets, model, flags.split, flags.seed, flags.skip_cycles).c_str(), stdout);
   std::printf("wrote %s\n", out.string().c_str());
 }
 

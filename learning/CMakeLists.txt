@@ -14,5 +14,6 @@ softbench_library(learning
     samples.cc
     scg_trainer.cc
     training_data.cc
+    training_report.cc
   PUBLIC_LIBS Eigen3::Eigen softbench::common softbench::dataset
   PRIVATE_LIBS softbench::geometry nlohmann_json::nlohmann_json)
