@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/commands.h"
 #include "common/atomic_output.h"
@@ -18,42 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string CurveCsv(const sim::CompressionResult& r) {
-  std::ostringstream x;
-  x << "strain,displacement_mm,force_N,stress_kPa,lateral_strain\n";
-  char line[160];
-  for (const sim::CompressionSample& p : r.samples) {
-    std::snprintf(line, sizeof line, "%.6f,%.4f,%.5f,%.5f,%.6f\n", p.strain, 1000 * p.strain * r.rest_height_m,
-                  p.force_N, p.stress_Pa / 1000, p.lateral_strain);
-    x << line;
-  }
-  return x.str();
-}
-
-// Stress against strain, drawn by gnuplot (common/gnuplot_plot.h), with the measured modulus in the
-// title; compression.gp is the script with its data inline, for users to restyle and re-run. Returns
-// "" when drawn, else why not (gnuplot missing or failing costs the picture, not the measurement).
-std::string Plot(const fs::path& dir, const std::string& scene, const sim::CompressionResult& r, double target_kPa) {
-  char title[200];
-  std::snprintf(title, sizeof title, "%s: compression between two plates; apparent E %.1f kPa (target %s), nu %.2f",
-                scene.c_str(), r.youngs_modulus_Pa / 1000,
-                target_kPa > 0 ? (std::to_string(static_cast<int>(std::lround(target_kPa))) + " kPa").c_str() : "none",
-                r.poisson_ratio);
-  PlotSeries measured;
-  measured.title = "measured";
-  measured.line_width = 2;
-  for (const sim::CompressionSample& p : r.samples) {
-    measured.x.push_back(p.strain);
-    measured.y.push_back(p.stress_Pa / 1000);
-  }
-  PlotJob job;
-  job.plot.title = title;
-  job.plot.x_label = "nominal strain";
-  job.plot.y_label = "nominal stress (kPa)";
-  job.plot.width_px = 800;
-  job.plot.height_px = 560;
-  job.plot.series = {measured};
-  job.png = dir / "compression.png";
+// The stress-strain plot, drawn by gnuplot; compression.gp is the script with its data inline, for users
+// to restyle and re-run. Returns "" when drawn, else why not (gnuplot missing or failing costs the
+// picture, not the measurement).
+std::string Plot(const fs::path& dir, const sim::Scene& scene, const sim::CompressionResult& r) {
+  const PlotJob job = sim::CompressionPlot(r, scene, dir / "compression.png");
   WriteFileAtomically(dir / "compression.gp", GnuplotScript({job}));
   try {
     RenderPlots({job});
@@ -96,9 +64,9 @@ void AddMaterialCommand(CLI::App& app) {
     std::printf("compressing %s between two plates to %.0f %% strain ...\n", scene.name.c_str(), 100 * a->max_strain);
     std::fflush(stdout);
     const sim::CompressionResult r = sim::RunCompressionTest(scene, options);
-    WriteFileAtomically(dir / "compression.csv", CurveCsv(r));
+    WriteFileAtomically(dir / "compression.csv", sim::CompressionCsv(r));
     const double target_kPa = scene.object.target_youngs_modulus_kPa;
-    const std::string no_plot = Plot(dir, scene.name, r, target_kPa);
+    const std::string no_plot = Plot(dir, scene, r);
     const double e_kPa = r.youngs_modulus_Pa / 1000;
     std::printf("rest height %.1f mm, cross-section %.1f cm2, force at %.0f %% strain %.2f N\n", 1000 * r.rest_height_m,
                 1e4 * r.cross_section_m2, 100 * a->max_strain, r.samples.back().force_N);

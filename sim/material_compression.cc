@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
 
 #include "common/error.h"
+#include "common/gnuplot_plot.h"
 #include "sim/mjcf_builder.h"
 #include "sim/model_loader.h"
 #include "sim/mujoco_errors.h"
@@ -186,6 +188,43 @@ CompressionResult RunCompressionTest(const Scene& scene, const CompressionOption
                           std::to_string(options.fit_strain_hi) + " strain range to fit the modulus");
   }
   return r;
+}
+
+std::string CompressionCsv(const CompressionResult& r) {
+  std::ostringstream x;
+  x << "strain,displacement_mm,force_N,stress_kPa,lateral_strain\n";
+  char line[160];
+  for (const CompressionSample& p : r.samples) {
+    std::snprintf(line, sizeof line, "%.6f,%.4f,%.5f,%.5f,%.6f\n", p.strain, 1000 * p.strain * r.rest_height_m,
+                  p.force_N, p.stress_Pa / 1000, p.lateral_strain);
+    x << line;
+  }
+  return x.str();
+}
+
+PlotJob CompressionPlot(const CompressionResult& r, const Scene& scene, const std::filesystem::path& png) {
+  const double target_kPa = scene.object.target_youngs_modulus_kPa;  // 0: none declared
+  char title[200];
+  std::snprintf(title, sizeof title, "%s: compression between two plates; apparent E %.1f kPa (target %s), nu %.2f",
+                scene.name.c_str(), r.youngs_modulus_Pa / 1000,
+                target_kPa > 0 ? (std::to_string(static_cast<int>(std::lround(target_kPa))) + " kPa").c_str() : "none",
+                r.poisson_ratio);
+  PlotSeries measured;
+  measured.title = "measured";
+  measured.line_width = 2;
+  for (const CompressionSample& p : r.samples) {
+    measured.x.push_back(p.strain);
+    measured.y.push_back(p.stress_Pa / 1000);
+  }
+  PlotJob job;
+  job.plot.title = title;
+  job.plot.x_label = "nominal strain";
+  job.plot.y_label = "nominal stress (kPa)";
+  job.plot.width_px = 800;
+  job.plot.height_px = 560;
+  job.plot.series = {measured};
+  job.png = png;
+  return job;
 }
 
 }  // namespace softbench::sim

@@ -7,6 +7,7 @@
 // material declares.
 #include <vector>
 
+#include "common/gnuplot_plot.h"
 #include "sim/scene.h"
 
 namespace softbench::sim {
@@ -39,5 +40,12 @@ struct CompressionResult {
 // the composite's own lateral strain is not a material property (docs/scenes.md, Materials).
 // Throws SimulationError if MuJoCo fails, the press never touches the object or a fit fails.
 CompressionResult RunCompressionTest(const Scene& scene, const CompressionOptions& options = {});
+
+// The curve as CSV: strain, displacement_mm, force_N, stress_kPa, lateral_strain, one row per sample.
+std::string CompressionCsv(const CompressionResult& result);
+
+// Stress against strain, the apparent modulus (and the scene's target, if it declares one) in the
+// title, to be drawn into `png` by RenderPlots (common/gnuplot_plot.h).
+PlotJob CompressionPlot(const CompressionResult& result, const Scene& scene, const std::filesystem::path& png);
 
 }  // namespace softbench::sim
