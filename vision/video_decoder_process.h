@@ -14,6 +14,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/video_stream_status.h"
+
 namespace softbench::vision {
 
 // The decoder program: $SOFTBENCH_VIDEO_DECODER when set, else softbench-video-decoder beside the
@@ -23,7 +25,7 @@ std::filesystem::path VideoDecoderProgram();
 // How long the decoder may go without sending a byte before it counts as hung and is killed.
 inline constexpr std::chrono::seconds kDecoderStallLimit{30};
 
-class VideoDecoderProcess {
+class VideoDecoderProcess : public VideoStreamStatus {
  public:
   // Starts the decoder on `path` and waits until it has opened the video. Throws InputError naming
   // the file when the decoder program cannot be run, the file cannot be opened as a video (the
@@ -39,11 +41,6 @@ class VideoDecoderProcess {
   // ends the stream: Read returns false and damage() says what happened, so the frames lost are
   // reported like a read error's.
   bool Read(cv::Mat* bgr);
-
-  const std::string& damage() const { return damage_; }
-  int skipped_packets() const { return skipped_packets_; }
-  int frame_count() const { return frame_count_; }
-  int64_t frame_index() const { return frame_index_; }
 
  private:
   // The running decoder and the read end of its pipe; killed and reaped when destroyed, so a
@@ -70,10 +67,6 @@ class VideoDecoderProcess {
   Child child_;
   bool ended_ = false;
   std::string why_;  // set by ReadExactly and ReadText when they fail
-  std::string damage_;
-  int skipped_packets_ = 0;
-  int frame_count_ = -1;
-  int64_t frame_index_ = -1;
 };
 
 }  // namespace softbench::vision
