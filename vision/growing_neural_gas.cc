@@ -75,6 +75,116 @@ class Network {
   std::vector<int> age_;
 };
 
+// Step 0: two nodes at two distinct random inputs (distinct when the data allow it).
+void AddFirstTwoNodes(const PointMatrix& samples, SeededRandom* rng, Network* net) {
+  const int n = static_cast<int>(samples.rows());
+  const int dim = static_cast<int>(samples.cols());
+  auto sample = [&](int i) { return samples.data() + static_cast<size_t>(i) * dim; };
+  const int a = rng->Index(n);
+  int b = rng->Index(n);
+  for (int tries = 0; tries < 32 && SquaredDistance(sample(a), sample(b), dim) == 0; ++tries)
+    b = rng->Index(n);
+  net->Add(sample(a), 0);
+  net->Add(sample(b), 0);
+}
+
+// Step 2: the nearest node s1 and the second-nearest s2, with their squared distances.
+struct Winners {
+  int s1 = -1, s2 = -1;
+  float d1 = std::numeric_limits<float>::max(), d2 = std::numeric_limits<float>::max();
+};
+Winners FindWinners(Network& net, const float* x, int dim) {
+  Winners r;
+  for (int i = 0; i < net.size(); ++i) {
+    const float d = SquaredDistance(net.w(i), x, dim);
+    if (d < r.d1) {
+      r.d2 = r.d1, r.s2 = r.s1;
+      r.d1 = d, r.s1 = i;
+    } else if (d < r.d2) {
+      r.d2 = d, r.s2 = i;
+    }
+  }
+  return r;
+}
+
+// Steps 3-5 (without the error): age the winner's edges, move it by eb and its neighbours by en.
+void MoveWinnerAndNeighbours(Network* net, int s1, const float* x, int dim, float eb, float en) {
+  float* w1 = net->w(s1);
+  for (int k = 0; k < dim; ++k) w1[k] += eb * (x[k] - w1[k]);
+  for (int j = 0; j < net->size(); ++j) {
+    int& age = net->age(s1, j);
+    if (age < 0) continue;
+    ++age;
+    net->age(j, s1) = age;
+    float* wj = net->w(j);
+    for (int k = 0; k < dim; ++k) wj[k] += en * (x[k] - wj[k]);
+  }
+}
+
+// Step 7: drop the winner's edges older than max_edge_age, then nodes left without edges (never
+// below two nodes). Only nodes that just lost an edge can have become isolated; scanning them in
+// descending order keeps the indices of the rest valid (Remove moves the last node into the freed
+// slot, and last_win follows it). `dropped` is scratch space kept across steps.
+void DropOldEdges(Network* net, int s1, int max_edge_age, std::vector<int>* dropped, std::vector<long>* last_win) {
+  dropped->clear();
+  for (int j = 0; j < net->size(); ++j) {
+    if (net->age(s1, j) > max_edge_age) {
+      net->Disconnect(s1, j);
+      dropped->push_back(j);
+    }
+  }
+  for (auto it = dropped->rbegin(); it != dropped->rend() && net->size() > 2; ++it) {
+    if (!net->HasEdges(*it)) {
+      (*last_win)[*it] = (*last_win)[net->size() - 1];
+      net->Remove(*it);
+    }
+  }
+}
+
+// Step 8's insertion: a node halfway between the node q of largest error and its neighbour f of
+// largest error, their errors scaled by alpha; nothing when q has no neighbour.
+void InsertNode(Network* net, int dim, double alpha, long step, std::vector<long>* last_win) {
+  int q = 0;
+  for (int i = 1; i < net->size(); ++i)
+    if (net->error(i) > net->error(q)) q = i;
+  int f = -1;
+  for (int j = 0; j < net->size(); ++j) {
+    if (net->age(q, j) >= 0 && (f < 0 || net->error(j) > net->error(f))) f = j;
+  }
+  if (f < 0) return;
+  std::vector<float> mid(dim);
+  for (int k = 0; k < dim; ++k) mid[k] = 0.5f * (net->w(q)[k] + net->w(f)[k]);
+  net->Disconnect(q, f);
+  net->error(q) *= alpha;
+  net->error(f) *= alpha;
+  const int r = net->Add(mid.data(), net->error(q));
+  (*last_win)[r] = step;
+  net->Connect(q, r);
+  net->Connect(r, f);
+}
+
+// Dead units: no win in the last `window` steps (kept at two nodes at least).
+void RemoveDeadNodes(Network* net, long step, long window, std::vector<long>* last_win) {
+  for (int j = net->size() - 1; j >= 0 && net->size() > 2; --j) {
+    if (step - (*last_win)[j] >= window) {
+      (*last_win)[j] = (*last_win)[net->size() - 1];
+      net->Remove(j);
+    }
+  }
+}
+
+// Nodes, edges (i < j) and errors of the network into the result.
+void ExportNetwork(Network& net, int dim, GrowingNeuralGasResult* result) {
+  result->nodes.resize(net.size(), dim);
+  result->errors.resize(net.size());
+  for (int i = 0; i < net.size(); ++i) {
+    std::copy(net.w(i), net.w(i) + dim, result->nodes.row(i).data());
+    result->errors[i] = net.error(i);
+    for (int j = i + 1; j < net.size(); ++j)
+      if (net.age(i, j) >= 0) result->edges.emplace_back(i, j);
+  }
+}
+
 }  // namespace
 
 void GrowingNeuralGasParams::Validate() const {
@@ -108,14 +218,7 @@ GrowingNeuralGasResult TrainGrowingNeuralGas(const PointMatrix& samples,
   Network net(dim, params.max_nodes);
   const float* data = samples.data();
   auto sample = [&](int i) { return data + static_cast<size_t>(i) * dim; };
-
-  // Step 0: two nodes at two distinct random inputs (distinct when the data allow it).
-  const int a = rng.Index(n);
-  int b = rng.Index(n);
-  for (int tries = 0; tries < 32 && SquaredDistance(sample(a), sample(b), dim) == 0; ++tries)
-    b = rng.Index(n);
-  net.Add(sample(a), 0);
-  net.Add(sample(b), 0);
+  AddFirstTwoNodes(samples, &rng, &net);
 
   const float eb = static_cast<float>(params.epsilon_b);
   const float en = static_cast<float>(params.epsilon_n);
@@ -132,54 +235,17 @@ GrowingNeuralGasResult TrainGrowingNeuralGas(const PointMatrix& samples,
     ++step;
     // Step 1: draw an input signal.
     const float* x = sample(rng.Index(n));
+    const Winners win = FindWinners(net, x, dim);
 
-    // Step 2: nearest and second-nearest nodes.
-    int s1 = -1, s2 = -1;
-    float d1 = std::numeric_limits<float>::max(), d2 = d1;
-    for (int i = 0; i < net.size(); ++i) {
-      const float d = SquaredDistance(net.w(i), x, dim);
-      if (d < d1) {
-        d2 = d1, s2 = s1;
-        d1 = d, s1 = i;
-      } else if (d < d2) {
-        d2 = d, s2 = i;
-      }
-    }
-
-    // Steps 3-5: age the winner's edges, accumulate its error, move it and its neighbours.
-    net.error(s1) += d1;
-    window_error += d1;
-    last_win[s1] = step;
-    float* w1 = net.w(s1);
-    for (int k = 0; k < dim; ++k) w1[k] += eb * (x[k] - w1[k]);
-    for (int j = 0; j < net.size(); ++j) {
-      int& age = net.age(s1, j);
-      if (age < 0) continue;
-      ++age;
-      net.age(j, s1) = age;
-      float* wj = net.w(j);
-      for (int k = 0; k < dim; ++k) wj[k] += en * (x[k] - wj[k]);
-    }
+    // Steps 3-5: accumulate the winner's error, age its edges, move it and its neighbours.
+    net.error(win.s1) += win.d1;
+    window_error += win.d1;
+    last_win[win.s1] = step;
+    MoveWinnerAndNeighbours(&net, win.s1, x, dim, eb, en);
 
     // Step 6: connect winner and runner-up with a fresh edge.
-    net.Connect(s1, s2);
-
-    // Step 7: drop old edges, then nodes left without edges (never below two nodes).
-    // Only nodes that just lost an edge can have become isolated; scanning them in descending order
-    // keeps the indices of the rest valid (Remove moves the last node into the freed slot).
-    dropped.clear();
-    for (int j = 0; j < net.size(); ++j) {
-      if (net.age(s1, j) > params.max_edge_age) {
-        net.Disconnect(s1, j);
-        dropped.push_back(j);
-      }
-    }
-    for (auto it = dropped.rbegin(); it != dropped.rend() && net.size() > 2; ++it) {
-      if (!net.HasEdges(*it)) {
-        last_win[*it] = last_win[net.size() - 1];
-        net.Remove(*it);
-      }
-    }
+    net.Connect(win.s1, win.s2);
+    DropOldEdges(&net, win.s1, params.max_edge_age, &dropped, &last_win);
 
     // Step 8: every lambda steps, check the stop rule, then insert between the worst node and its
     // worst neighbour.
@@ -193,24 +259,7 @@ GrowingNeuralGasResult TrainGrowingNeuralGas(const PointMatrix& samples,
         growing = false;
         result.stop = GngStop::kNodeBudget;
       } else {
-        int q = 0;
-        for (int i = 1; i < net.size(); ++i)
-          if (net.error(i) > net.error(q)) q = i;
-        int f = -1;
-        for (int j = 0; j < net.size(); ++j) {
-          if (net.age(q, j) >= 0 && (f < 0 || net.error(j) > net.error(f))) f = j;
-        }
-        if (f >= 0) {
-          std::vector<float> mid(dim);
-          for (int k = 0; k < dim; ++k) mid[k] = 0.5f * (net.w(q)[k] + net.w(f)[k]);
-          net.Disconnect(q, f);
-          net.error(q) *= params.alpha;
-          net.error(f) *= params.alpha;
-          const int r = net.Add(mid.data(), net.error(q));
-          last_win[r] = step;
-          net.Connect(q, r);
-          net.Connect(r, f);
-        }
+        InsertNode(&net, dim, params.alpha, step, &last_win);
       }
     }
 
@@ -222,25 +271,10 @@ GrowingNeuralGasResult TrainGrowingNeuralGas(const PointMatrix& samples,
 
   // Dead units: no win during the settle steps (or the last lambda steps without settling).
   if (params.remove_dead_nodes) {
-    const long window = std::max<long>(params.settle_steps, params.lambda);
-    for (int j = net.size() - 1; j >= 0 && net.size() > 2; --j) {
-      if (step - last_win[j] >= window) {
-        last_win[j] = last_win[net.size() - 1];
-        net.Remove(j);
-      }
-    }
+    RemoveDeadNodes(&net, step, std::max<long>(params.settle_steps, params.lambda), &last_win);
   }
-
-  // Export nodes, edges and errors.
   result.steps = step;
-  result.nodes.resize(net.size(), dim);
-  result.errors.resize(net.size());
-  for (int i = 0; i < net.size(); ++i) {
-    std::copy(net.w(i), net.w(i) + dim, result.nodes.row(i).data());
-    result.errors[i] = net.error(i);
-    for (int j = i + 1; j < net.size(); ++j)
-      if (net.age(i, j) >= 0) result.edges.emplace_back(i, j);
-  }
+  ExportNetwork(net, dim, &result);
   return result;
 }
 
