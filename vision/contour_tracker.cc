@@ -38,6 +38,112 @@ constexpr double kWindowMarginFraction = 0.25;
 
 std::string SizeText(const cv::Size& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
+// Contour samples of the Chan-Vese contour: every part densified to 1 px, one part after the other.
+PointMatrix DenseContourSamples(const std::vector<Polygon>& contours) {
+  Polygon dense;
+  for (const Polygon& part : contours) {
+    const Polygon d = Densify(part, 1.0);
+    dense.insert(dense.end(), d.begin(), d.end());
+  }
+  PointMatrix samples(static_cast<int>(dense.size()), 2);
+  for (int i = 0; i < static_cast<int>(dense.size()); ++i) {
+    samples(i, 0) = static_cast<float>(dense[i].x);
+    samples(i, 1) = static_cast<float>(dense[i].y);
+  }
+  return samples;
+}
+
+// The contour GNG's parameters with the node budget set by the length to cover (one node per
+// node_spacing_px, at least min_nodes, at most the GNG's max_nodes).
+GrowingNeuralGasParams BudgetFor(const ContourTrackerParams& params, double length_px) {
+  GrowingNeuralGasParams g = params.contour_gng;
+  if (params.node_spacing_px > 0) {
+    const int budget = static_cast<int>(std::lround(length_px / params.node_spacing_px));
+    g.max_nodes = std::clamp(budget, std::min(params.min_nodes, g.max_nodes), g.max_nodes);
+  }
+  return g;
+}
+
+// The contour GNG's nodes numbered in order along the outline: by nearest part (largest first,
+// when the object is seen in several parts), then by arc length along it.
+PointMatrix NodesAlongOutline(const PointMatrix& nodes, const std::vector<Polygon>& outline) {
+  std::vector<std::tuple<int, double, int>> order;
+  for (int j = 0; j < nodes.rows(); ++j) {
+    int part = 0;
+    PolygonProjection best;
+    best.distance = 1e300;
+    for (int p = 0; p < static_cast<int>(outline.size()); ++p) {
+      const PolygonProjection q = ProjectOntoPolygon({nodes(j, 0), nodes(j, 1)}, outline[p]);
+      if (q.distance < best.distance) best = q, part = p;
+    }
+    order.emplace_back(part, best.arc, j);
+  }
+  std::sort(order.begin(), order.end());
+  PointMatrix sorted(static_cast<int>(order.size()), 2);
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) sorted.row(i) = nodes.row(std::get<2>(order[i]));
+  return sorted;
+}
+
+// The grid GNG's nodes numbered by (y, x).
+PointMatrix NodesByRow(const PointMatrix& nodes) {
+  PointMatrix sorted(nodes.rows(), 2);
+  std::vector<std::tuple<float, float, int>> g;
+  for (int j = 0; j < nodes.rows(); ++j) g.emplace_back(nodes(j, 1), nodes(j, 0), j);
+  std::sort(g.begin(), g.end());
+  for (int i = 0; i < static_cast<int>(g.size()); ++i) sorted.row(i) = nodes.row(std::get<2>(g[i]));
+  return sorted;
+}
+
+// Contour nodes (x, y) with their arc-length position as two extra coordinates: node k of K at
+// arc position k / K, on a circle of radius arc_scale px.
+PointMatrix WithArcPositions(const PointMatrix& nodes, double arc_scale) {
+  const int k = static_cast<int>(nodes.rows());
+  PointMatrix nodes4(k, 4);
+  for (int i = 0; i < k; ++i) {
+    const double a = 2 * M_PI * i / k;
+    nodes4.row(i) << nodes(i, 0), nodes(i, 1), static_cast<float>(arc_scale * std::cos(a)),
+        static_cast<float>(arc_scale * std::sin(a));
+  }
+  return nodes4;
+}
+
+// NG runs on the same samples until no node moves more than kSettledPx in a run (at most
+// kFirstFrameRuns runs).
+void SettleOnSamples(NeuralGas* ng, const PointMatrix& samples) {
+  for (int run = 0; run < kFirstFrameRuns; ++run) {
+    const PointMatrix before = ng->nodes();
+    ng->Fit(samples, static_cast<uint64_t>(run));
+    if ((ng->nodes() - before).rowwise().norm().maxCoeff() < kSettledPx) break;
+  }
+}
+
+// The colour of interest O_c: learnt by the colour GNG, or given (classical HSV: a model holding
+// only the colour).
+ObjectColorModel FirstFrameColor(const cv::Mat& bgr, const HsvColor* color, const ColorSegmentationParams& params) {
+  if (!color) return LearnObjectColor(bgr, params);
+  ObjectColorModel model;
+  model.color = *color;
+  return model;
+}
+
+// The first frame's GNGs: on the contour samples, and (NG with at least 8 grid points) on the grid.
+struct FirstFrameGng {
+  GrowingNeuralGasResult contour, grid;
+  bool use_grid = false;
+};
+
+FirstFrameGng TrainFirstFrameGng(const PointMatrix& contour_samples, const PointMatrix& grid_points,
+                                 double outline_length, const ContourTrackerParams& params) {
+  FirstFrameGng r;
+  r.contour = TrainGrowingNeuralGas(contour_samples, BudgetFor(params, outline_length));
+  r.use_grid = params.method == TrackMethod::kNeuralGas && grid_points.rows() >= 8;
+  if (r.use_grid) {
+    // Grid lines are ~kGridLineWidthPx wide: their length is about their pixel count / that width.
+    r.grid = TrainGrowingNeuralGas(grid_points, BudgetFor(params, grid_points.rows() / kGridLineWidthPx));
+  }
+  return r;
+}
+
 }  // namespace
 
 GrowingNeuralGasParams ContourTrackerParams::DefaultContourGng() {
@@ -107,14 +213,8 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
   times_.frames = 1;
 
   // Colour of interest O_c: learnt by the colour GNG, or given (classical HSV).
-  if (color) {
-    color_ = *color;
-    color_model_ = ObjectColorModel{};
-    color_model_.color = color_;
-  } else {
-    color_model_ = LearnObjectColor(bgr, params_.segmentation);
-    color_ = color_model_.color;
-  }
+  color_model_ = FirstFrameColor(bgr, color, params_.segmentation);
+  color_ = color_model_.color;
   const auto t1 = Clock::now();
   times_.color_gng_s = Seconds(t0, t1);
 
@@ -135,16 +235,7 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
     chan_vese_ = std::make_unique<ChanVeseSegmenter>(params_.chan_vese);
     chan_vese_->Segment(seg_.filtered);
     contours_ = chan_vese_->Contours(params_.segmentation.min_area_px, kMinPartFraction);
-    Polygon dense;
-    for (const Polygon& part : contours_) {
-      const Polygon d = Densify(part, 1.0);
-      dense.insert(dense.end(), d.begin(), d.end());
-    }
-    contour_samples.resize(static_cast<int>(dense.size()), 2);
-    for (int i = 0; i < static_cast<int>(dense.size()); ++i) {
-      contour_samples(i, 0) = static_cast<float>(dense[i].x);
-      contour_samples(i, 1) = static_cast<float>(dense[i].y);
-    }
+    contour_samples = DenseContourSamples(contours_);
   }
   if (contour_samples.rows() < 8) {
     throw InputError("first frame: the object's contour has " + std::to_string(contour_samples.rows()) +
@@ -158,104 +249,32 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
   const std::vector<Polygon> outline = ExternalContours(seg_.mask);
   double outline_length = 0;
   for (const Polygon& part : outline) outline_length += Perimeter(part);
-  auto budget_for = [&](double length_px) {
-    GrowingNeuralGasParams g = params_.contour_gng;
-    if (params_.node_spacing_px > 0) {
-      const int budget = static_cast<int>(std::lround(length_px / params_.node_spacing_px));
-      g.max_nodes = std::clamp(budget, std::min(params_.min_nodes, g.max_nodes), g.max_nodes);
-    }
-    return g;
-  };
   const auto t2 = Clock::now();
-  const GrowingNeuralGasResult gng = TrainGrowingNeuralGas(contour_samples, budget_for(outline_length));
-  GrowingNeuralGasResult grid_gng;
-  const bool use_grid = params_.method == TrackMethod::kNeuralGas && seg_.grid_points.rows() >= 8;
-  if (use_grid) {
-    // Grid lines are ~kGridLineWidthPx wide: their length is about their pixel count / that width.
-    grid_gng = TrainGrowingNeuralGas(seg_.grid_points, budget_for(seg_.grid_points.rows() / kGridLineWidthPx));
-  }
+  const FirstFrameGng gng = TrainFirstFrameGng(contour_samples, seg_.grid_points, outline_length, params_);
   const auto t3 = Clock::now();
   times_.contour_gng_s = Seconds(t2, t3);
 
-  // Node identity: contour nodes numbered in order along the contour (part by part, largest first,
-  // when the object is seen in several parts), then grid nodes by (y, x).
-  std::vector<std::tuple<int, double, int>> order;
-  for (int j = 0; j < gng.nodes.rows(); ++j) {
-    int part = 0;
-    PolygonProjection best;
-    best.distance = 1e300;
-    for (int p = 0; p < static_cast<int>(outline.size()); ++p) {
-      const PolygonProjection q = ProjectOntoPolygon({gng.nodes(j, 0), gng.nodes(j, 1)}, outline[p]);
-      if (q.distance < best.distance) best = q, part = p;
-    }
-    order.emplace_back(part, best.arc, j);
-  }
-  std::sort(order.begin(), order.end());
-  contour_nodes_ = static_cast<int>(order.size());
-  PointMatrix contour_nodes(contour_nodes_, 2);
-  for (int i = 0; i < contour_nodes_; ++i) contour_nodes.row(i) = gng.nodes.row(std::get<2>(order[i]));
-  PointMatrix grid_nodes(use_grid ? grid_gng.nodes.rows() : 0, 2);
-  if (use_grid) {
-    std::vector<std::tuple<float, float, int>> g;
-    for (int j = 0; j < grid_gng.nodes.rows(); ++j) g.emplace_back(grid_gng.nodes(j, 1), grid_gng.nodes(j, 0), j);
-    std::sort(g.begin(), g.end());
-    for (int i = 0; i < static_cast<int>(g.size()); ++i) grid_nodes.row(i) = grid_gng.nodes.row(std::get<2>(g[i]));
-  }
+  // Node identity: contour nodes numbered in order along the contour, then grid nodes by (y, x).
+  const PointMatrix contour_nodes = NodesAlongOutline(gng.contour.nodes, outline);
+  contour_nodes_ = static_cast<int>(contour_nodes.rows());
   // Ordered NG: contour nodes and inputs carry their arc-length position along the contour as two
   // extra coordinates, so a node cannot jump across a narrow notch (a finger) to the far side.
   ordered_ = params_.method == TrackMethod::kNeuralGas && params_.arc_weight > 0 &&
              params_.segmentation.contour_points == ContourPoints::kBoundary;
   if (ordered_) {
-    // Node k starts at arc position k / K (nodes are numbered along the contour); the inputs take
-    // theirs from the nodes (ArcCoordinates).
+    // The inputs take their arc positions from the nodes (ArcCoordinates).
     arc_scale_ = params_.arc_weight * outline_length / (2 * M_PI);
-    PointMatrix nodes4(contour_nodes_, 4);
-    for (int i = 0; i < contour_nodes_; ++i) {
-      const double a = 2 * M_PI * i / contour_nodes_;
-      nodes4.row(i) << contour_nodes(i, 0), contour_nodes(i, 1), static_cast<float>(arc_scale_ * std::cos(a)),
-          static_cast<float>(arc_scale_ * std::sin(a));
-    }
-    ng_ = std::make_unique<NeuralGas>(nodes4, params_.ng);
+    ng_ = std::make_unique<NeuralGas>(WithArcPositions(contour_nodes, arc_scale_), params_.ng);
   } else {
     ng_ = std::make_unique<NeuralGas>(contour_nodes, params_.ng);
   }
-  if (use_grid) {
+  if (gng.use_grid) {
     // Grid lines hold many more pixels per node than the contour: an even stride of them suffices.
     NeuralGasParams grid_params = params_.ng;
-    if (grid_params.max_samples == 0) grid_params.max_samples = kGridSamplesPerNode * static_cast<int>(grid_nodes.rows());
-    grid_ng_ = std::make_unique<NeuralGas>(grid_nodes, grid_params);
+    if (grid_params.max_samples == 0) grid_params.max_samples = kGridSamplesPerNode * static_cast<int>(gng.grid.nodes.rows());
+    grid_ng_ = std::make_unique<NeuralGas>(NodesByRow(gng.grid.nodes), grid_params);
   }
-  if (params_.method == TrackMethod::kNeuralGas) {
-    // NG on the first frame too, run until the nodes settle, so that frame 0 sits at the NG fixed
-    // point the later frames keep (GNG and NG place nodes slightly differently).
-    auto settle = [](NeuralGas* ng, const PointMatrix& samples) {
-      for (int run = 0; run < kFirstFrameRuns; ++run) {
-        const PointMatrix before = ng->nodes();
-        ng->Fit(samples, static_cast<uint64_t>(run));
-        if ((ng->nodes() - before).rowwise().norm().maxCoeff() < kSettledPx) break;
-      }
-    };
-    if (ordered_) {
-      for (int run = 0; run < kFirstFrameRuns; ++run) {
-        const PointMatrix before = ng_->nodes();
-        ArcCoordinates(contour_samples, seg_.part_starts, &ordered_samples_);
-        ng_->Fit(ordered_samples_, static_cast<uint64_t>(run));
-        if ((ng_->nodes() - before).leftCols(2).rowwise().norm().maxCoeff() < kSettledPx) break;
-      }
-    } else {
-      settle(ng_.get(), contour_samples);
-    }
-    if (grid_ng_) settle(grid_ng_.get(), seg_.grid_points);
-    KeepOrder();
-    first_outline_ = OutlineMatcher();
-    if (params_.realign_px > 0 && params_.segmentation.contour_points == ContourPoints::kBoundary &&
-        seg_.part_starts.size() == 2) {
-      first_outline_ = OutlineMatcher(seg_.contour_points, 0, seg_.part_starts[1], seg_.area_px, size_);
-      first_rows_ = ng_->nodes();
-      first_arc_scale_ = arc_scale_;
-      if (grid_ng_) first_grid_rows_ = grid_ng_->nodes();
-    }
-  }
+  if (params_.method == TrackMethod::kNeuralGas) SettleFirstFrame(contour_samples);
   CollectNodes();
   if (params_.method == TrackMethod::kNeuralGas) SetContourFromNodes();
 
@@ -265,6 +284,33 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
   times_.fitted = 1;
   times_.first_frame_s = Seconds(t0, Clock::now());
   return Emit(dataset::TrackStatus::kFitted);
+}
+
+// NG on the first frame too, run until the nodes settle, so that frame 0 sits at the NG fixed point
+// the later frames keep (GNG and NG place nodes slightly differently); then the node order, and the
+// first frame's outline and rows for the drift correction.
+void ContourTracker::SettleFirstFrame(const PointMatrix& contour_samples) {
+  if (ordered_) {
+    // The inputs' arc positions follow the nodes: recomputed before every run.
+    for (int run = 0; run < kFirstFrameRuns; ++run) {
+      const PointMatrix before = ng_->nodes();
+      ArcCoordinates(contour_samples, seg_.part_starts, &ordered_samples_);
+      ng_->Fit(ordered_samples_, static_cast<uint64_t>(run));
+      if ((ng_->nodes() - before).leftCols(2).rowwise().norm().maxCoeff() < kSettledPx) break;
+    }
+  } else {
+    SettleOnSamples(ng_.get(), contour_samples);
+  }
+  if (grid_ng_) SettleOnSamples(grid_ng_.get(), seg_.grid_points);
+  KeepOrder();
+  first_outline_ = OutlineMatcher();
+  if (params_.realign_px > 0 && params_.segmentation.contour_points == ContourPoints::kBoundary &&
+      seg_.part_starts.size() == 2) {
+    first_outline_ = OutlineMatcher(seg_.contour_points, 0, seg_.part_starts[1], seg_.area_px, size_);
+    first_rows_ = ng_->nodes();
+    first_arc_scale_ = arc_scale_;
+    if (grid_ng_) first_grid_rows_ = grid_ng_->nodes();
+  }
 }
 
 dataset::TrackFrame ContourTracker::Next(const cv::Mat& bgr) {

@@ -128,6 +128,7 @@ class ContourTracker {
   void ProjectNodesOntoContour();
   void ArcCoordinates(const PointMatrix& points, const std::vector<int>& part_starts, PointMatrix* out);
   void KeepOrder();
+  void SettleFirstFrame(const PointMatrix& contour_samples);
   bool RealignToFirstFrame();
   void RestoreThinNodes();
   void RefitUntilSettled(const PointMatrix& samples, const std::vector<int>& part_starts, long frame);
