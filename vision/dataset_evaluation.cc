@@ -78,9 +78,14 @@ cv::Rect ClassicalRectangle(const EvaluationOptions& options, const dataset::Dat
 
 // Node roles: known_k > 0 (the tracker's own count, or options.contour_nodes for a given track):
 // nodes 0..K-1 on the contour in order, the rest interior (grid nodes); else nodes within
-// kContourNodePx of the exact contour on frame 0, in arc-length order. Throws InputError when
-// known_k exceeds the track's nodes.
-NodeRoles ChooseNodeRoles(const dataset::TrackFrame& f0, const Polygon& exact0, int known_k, int node_count) {
+// kContourNodePx of the exact contour on frame 0, in arc-length order. Throws InputError when the
+// track is lost on frame 0, when frame 0 has no exact contour, or when known_k exceeds the track's
+// nodes.
+NodeRoles ChooseNodeRoles(const dataset::TrackFrame& f0, const GroundTruth& truth, const dataset::DatasetPaths& paths,
+                          int known_k, int node_count) {
+  if (f0.status == TrackStatus::kLost) throw InputError("the track is lost on frame 0; nothing to evaluate");
+  const Polygon exact0 = geometry::ToPolygon(truth.contours[0]);
+  if (exact0.empty()) throw InputError(paths.Contours().string() + ": frame 0 has no exact contour");
   NodeRoles roles;
   if (known_k > node_count) {
     throw InputError("--contour-nodes = " + std::to_string(known_k) + ", expected at most the track's " +
@@ -225,6 +230,14 @@ void ScoreSegmentations(const Methods& m, const cv::Mat& frame, const cv::Mat& e
   s->e_classical.Add(CountPixelErrors(seg->mask, exact_mask));
 }
 
+// Frame i with its nodes drawn (the first contour_prefix as contour nodes), into the overlay folder.
+void WriteOverlayFrame(const cv::Mat& frame, const dataset::TrackFrame& tf, int contour_prefix,
+                       const fs::path& overlay_dir, int i) {
+  cv::Mat pic = frame.clone();
+  DrawTrackedNodes(tf, contour_prefix, &pic);
+  dataset::WriteImageFile(overlay_dir / dataset::FrameFileName(i), pic);
+}
+
 // The scores summed over the frames into r.
 void FinishScores(const Methods& m, const RunningScores& s, DatasetEvaluation* r) {
   r->e_proposed = s.e_proposed.E();
@@ -281,11 +294,8 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
   // Node roles: the tracker's own (contour nodes 0..K-1 in order, then grid nodes); for a given track,
   // options.contour_nodes K, else nodes within kContourNodePx of the exact contour on frame 0.
   const dataset::TrackFrame& f0 = track_frame(0);
-  if (f0.status == TrackStatus::kLost) throw InputError("the track is lost on frame 0; nothing to evaluate");
-  const Polygon exact0 = geometry::ToPolygon(truth.contours[0]);
-  if (exact0.empty()) throw InputError(paths.Contours().string() + ": frame 0 has no exact contour");
   const int known_k = given_track ? options.contour_nodes : m.ng->contour_node_count();
-  const NodeRoles roles = ChooseNodeRoles(f0, exact0, known_k, track.node_count);
+  const NodeRoles roles = ChooseNodeRoles(f0, truth, paths, known_k, track.node_count);
   r.nodes = track.node_count;
   r.contour_nodes = static_cast<int>(roles.contour.size());
   r.overlay_contour_prefix = known_k > 0 ? known_k : 0;
@@ -317,11 +327,7 @@ DatasetEvaluation EvaluateDataset(const fs::path& root, const EvaluationOptions&
     ScoreTrackFrame(tf, roles, exact_parts, diameter, truth, i, &s.points, &r.ng, &fs);
     if (m.chan_vese) ScoreChanVeseFrame(*m.chan_vese, cv_status, exact_parts, diameter, &s.chan_vese, &fs);
     r.per_frame.push_back(fs);
-    if (!options.overlay_dir.empty()) {
-      cv::Mat pic = frame.clone();
-      DrawTrackedNodes(tf, r.overlay_contour_prefix, &pic);
-      dataset::WriteImageFile(options.overlay_dir / dataset::FrameFileName(i), pic);
-    }
+    if (!options.overlay_dir.empty()) WriteOverlayFrame(frame, tf, r.overlay_contour_prefix, options.overlay_dir, i);
     if (bar) bar->Update(i + 1);
   }
   if (bar) bar->Finish();
