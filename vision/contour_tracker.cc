@@ -107,6 +107,13 @@ PointMatrix WithArcPositions(const PointMatrix& nodes, double arc_scale) {
   return nodes4;
 }
 
+// The grid NG, from the grid GNG's nodes numbered by (y, x). Grid lines hold many more pixels per
+// node than the contour: an even stride of them suffices (kGridSamplesPerNode, unless set).
+std::unique_ptr<NeuralGas> MakeGridNg(const PointMatrix& grid_gng_nodes, NeuralGasParams params) {
+  if (params.max_samples == 0) params.max_samples = kGridSamplesPerNode * static_cast<int>(grid_gng_nodes.rows());
+  return std::make_unique<NeuralGas>(NodesByRow(grid_gng_nodes), params);
+}
+
 // NG runs on the same samples until no node moves more than kSettledPx in a run (at most
 // kFirstFrameRuns runs).
 void SettleOnSamples(NeuralGas* ng, const PointMatrix& samples) {
@@ -268,12 +275,7 @@ dataset::TrackFrame ContourTracker::Start(const cv::Mat& bgr, const HsvColor* co
   } else {
     ng_ = std::make_unique<NeuralGas>(contour_nodes, params_.ng);
   }
-  if (gng.use_grid) {
-    // Grid lines hold many more pixels per node than the contour: an even stride of them suffices.
-    NeuralGasParams grid_params = params_.ng;
-    if (grid_params.max_samples == 0) grid_params.max_samples = kGridSamplesPerNode * static_cast<int>(gng.grid.nodes.rows());
-    grid_ng_ = std::make_unique<NeuralGas>(NodesByRow(gng.grid.nodes), grid_params);
-  }
+  if (gng.use_grid) grid_ng_ = MakeGridNg(gng.grid.nodes, params_.ng);
   if (params_.method == TrackMethod::kNeuralGas) SettleFirstFrame(contour_samples);
   CollectNodes();
   if (params_.method == TrackMethod::kNeuralGas) SetContourFromNodes();
