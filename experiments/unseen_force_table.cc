@@ -38,6 +38,7 @@ std::string ScoreTable(const CompareRun& run, const UnseenForceReport& report) {
   text += Row("network", result.network);
   text += Row("nearest_neighbour", result.nearest_neighbour);
   text += Row("interpolation", result.interpolation);
+  text += Row("ridge regression", result.ridge);
   if (report.has_grid_nodes) {
     text += fmt::sprintf("  (exact: the %zu contour nodes of the %d; the rest are grid nodes, inside the outline)\n",
                          report.on_contour.size(), run.model.node_count);

@@ -4,9 +4,23 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+
 #include "common/error.h"
 
 namespace softbench::learning {
+
+Eigen::MatrixXd RidgeRegression(const Eigen::MatrixXd& x, const Eigen::MatrixXd& y, const Eigen::MatrixXd& q) {
+  const Eigen::Index n = x.cols(), d = x.rows();
+  Eigen::MatrixXd xb(d + 1, n);  // inputs with a bias row
+  xb << x, Eigen::RowVectorXd::Ones(n);
+  Eigen::MatrixXd gram = xb * xb.transpose();
+  gram.diagonal().head(d).array() += kRidgePenalty * static_cast<double>(n);
+  const Eigen::MatrixXd weights_t = gram.ldlt().solve(xb * y.transpose());  // (d + 1) × outputs
+  Eigen::MatrixXd qb(d + 1, q.cols());
+  qb << q, Eigen::RowVectorXd::Ones(q.cols());
+  return weights_t.transpose() * qb;
+}
 
 ContourPredictions PredictWithBaselines(const ContourModel& model, const SampleSet& training,
                                         const Eigen::MatrixXd& raw_queries) {
@@ -54,6 +68,7 @@ ContourPredictions PredictWithBaselines(const ContourModel& model, const SampleS
     out.interpolation_t.push_back(t);
     out.interpolation.col(c) = (1 - t) * training.outputs.col(first) + t * training.outputs.col(second);
   }
+  out.ridge = RidgeRegression(x, training.outputs, q);
   return out;
 }
 

@@ -111,6 +111,7 @@ ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet
   result.network = Score(result.predictions.network, tracked, exact, exact_nodes);
   result.nearest_neighbour = Score(result.predictions.nearest_neighbour, tracked, exact, exact_nodes);
   result.interpolation = Score(result.predictions.interpolation, tracked, exact, exact_nodes);
+  result.ridge = Score(result.predictions.ridge, tracked, exact, exact_nodes);
   return result;
 }
 
@@ -122,6 +123,7 @@ json ComparisonToJson(const ComparisonResult& r) {
   j["network"] = ScoreJson(r.network);
   j["nearest_neighbour"] = ScoreJson(r.nearest_neighbour);
   j["interpolation"] = ScoreJson(r.interpolation);
+  j["ridge"] = ScoreJson(r.ridge);
   j["network_gain_over_nearest_neighbour"] = {
       {"tracked", Gain(r.network.tracked.mean_px, r.nearest_neighbour.tracked.mean_px)},
       {"exact", Gain(r.network.exact.mean_px, r.nearest_neighbour.exact.mean_px)}};

@@ -33,7 +33,8 @@ struct ComparisonResult {
   PredictorScore network;
   PredictorScore nearest_neighbour;
   PredictorScore interpolation;
-  ContourPredictions predictions;  // the three predictors' contours, 2K × Q px
+  PredictorScore ridge;            // the linear (ridge) regression
+  ContourPredictions predictions;  // the predictors' contours, 2K × Q px
 };
 
 // Predicts the Q query columns of `raw_queries` (6 × Q) with the model and both baselines (built on
@@ -50,7 +51,7 @@ ComparisonResult CompareWithBaselines(const ContourModel& model, const SampleSet
 
 // {"queries": Q, "tracked_references": …, "exact_references": …,
 //  "network": {"tracked": {"mean_px", "hausdorff_px"}, "exact": {"mean_px", "hausdorff_px"}},
-//  "nearest_neighbour": {…}, "interpolation": {…},
+//  "nearest_neighbour": {…}, "interpolation": {…}, "ridge": {…},
 //  "network_gain_over_nearest_neighbour": {"tracked": g, "exact": g}}, where g = 1 − network/NN of
 // mean_px (0.3 = 30 % lower error). Values without a reference are null.
 nlohmann::json ComparisonToJson(const ComparisonResult& result);

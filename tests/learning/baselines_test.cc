@@ -52,6 +52,28 @@ TEST(BaselinesTest, InterpolationBlendsTheTwoNearestAlongTheirSegment) {
   EXPECT_LT((p.interpolation.col(0) - expected).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// Contours that are a linear function of the inputs: the ridge regression finds it, so it extrapolates
+// beyond the training range where nearest neighbour and interpolation stay at its edge.
+TEST(BaselinesTest, RidgeRegressionRecoversALinearMapAndExtrapolatesIt) {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Random(6, 80).array() * 0.5 + 0.5;  // normalised inputs in [0, 1]
+  Eigen::MatrixXd w = Eigen::MatrixXd::Random(10, 6) * 20;
+  const Eigen::VectorXd bias = Eigen::VectorXd::LinSpaced(10, 50, 140);
+  const Eigen::MatrixXd y = (w * x).colwise() + bias;
+  Eigen::MatrixXd q(6, 2);
+  q.col(0) = x.col(3);
+  q.col(1) = Eigen::VectorXd::Constant(6, 1.2);  // 20 % beyond the training range in every input
+  const Eigen::MatrixXd expected = (w * q).colwise() + bias;
+  const Eigen::MatrixXd got = RidgeRegression(x, y, q);
+  // The small penalty shrinks the weights a little: within 1 % of the contour's span here.
+  EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 0.01 * (y.maxCoeff() - y.minCoeff()));
+  // PredictWithBaselines gives the ridge contour of every query.
+  Fixture f;
+  const ContourPredictions p = PredictWithBaselines(f.model, f.training, f.training.inputs.leftCols(3));
+  ASSERT_EQ(p.ridge.rows(), f.training.outputs.rows());
+  ASSERT_EQ(p.ridge.cols(), 3);
+  EXPECT_TRUE(p.ridge.allFinite());
+}
+
 TEST(BaselinesTest, RejectsATrainingSetOfAnotherNodeCount) {
   const Fixture f;
   EXPECT_THAT([&] { PredictWithBaselines(f.model, testing::MakeUniformSamples(4, 3), f.training.inputs.col(0)); },
