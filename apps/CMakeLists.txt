@@ -2,7 +2,7 @@ set(SOFTBENCH_APP_SOURCES main.cc cmd_check.cc cmd_dataset.cc cmd_sheet.cc cmd_v
 set(SOFTBENCH_APP_LIBS softbench::common softbench::geometry softbench::dataset softbench::vision softbench::learning softbench::report
     CLI11::CLI11 nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 if(SOFTBENCH_BUILD_SIM)
-  list(APPEND SOFTBENCH_APP_SOURCES cmd_scenes.cc cmd_generate.cc cmd_compare.cc cmd_regress.cc cmd_material.cc cmd_stress.cc)
+  list(APPEND SOFTBENCH_APP_SOURCES cmd_scenes.cc cmd_generate.cc cmd_compare.cc cmd_regress.cc cmd_material.cc cmd_stress.cc cmd_learn_curve.cc)
   list(APPEND SOFTBENCH_APP_LIBS softbench::sim softbench::experiments)
 endif()
 add_executable(softbench ${SOFTBENCH_APP_SOURCES})

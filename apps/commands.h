@@ -27,5 +27,6 @@ void AddCompareCommand(CLI::App& app);   // apps/cmd_compare.cc: compare (needs 
 void AddRegressCommand(CLI::App& app);   // apps/cmd_regress.cc: regress (needs sim)
 void AddMaterialCommand(CLI::App& app);  // apps/cmd_material.cc: material (needs sim)
 void AddStressCommand(CLI::App& app);    // apps/cmd_stress.cc: stress (needs sim)
+void AddLearnCurveCommand(CLI::App& app);  // apps/cmd_learn_curve.cc: learn-curve (needs sim)
 
 }  // namespace softbench::apps

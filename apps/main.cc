@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   softbench::apps::AddRegressCommand(app);
   softbench::apps::AddMaterialCommand(app);
   softbench::apps::AddStressCommand(app);
+  softbench::apps::AddLearnCurveCommand(app);
 #endif
   try {
     app.parse(argc, argv);

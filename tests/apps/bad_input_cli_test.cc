@@ -165,6 +165,7 @@ std::map<std::string, Fixture> HardeningFixtures() {
   const std::string scene_prefix = R"({"object": {"name": "x", "size_m": [0.04, 0.04, 0.04]}, "script": {"cycles": [{}]}, )";
   return {
       {"scene-is-a-device", {}}, {"model-is-a-device", {}}, {"video-is-a-device", {}}, {"fps-too-low", {}}, {"camera-model-unknown", {}}, {"camera-blur-nan", {}},
+      {"learn-curve-too-many-cycles", {}},
       {"fps-nan", {}}, {"negative-lighting-drift", {}}, {"negative-frames", {}}, {"node-spacing-nan", {}},
       {"realign-inf", {}}, {"negative-max-nodes", {}}, {"compare-negative-frames", {}}, {"predict-negative-nodes", {}},
       {"deep-nesting-scene",

@@ -147,6 +147,8 @@ TEST_F(OutputSafetyCliTest, GenerateRegressMaterialNeverReplaceTheirInputFiles) 
   ExpectRefusedAndInputsKept("material " + scene + " --json " + scene);
   ExpectRefusedAndInputsKept("stress " + scene + " --levels 0 --frames 2 --size 160x120 --quiet --force --out " +
                              Scene().parent_path().string());
+  ExpectRefusedAndInputsKept("learn-curve " + scene + " --levels 2 --cycles 1 --quiet --force --out " +
+                             Scene().parent_path().string());
 }
 
 TEST_F(OutputSafetyCliTest, ForceReplacesOnlyAFolderSoftbenchWrote) {
@@ -159,7 +161,8 @@ TEST_F(OutputSafetyCliTest, ForceReplacesOnlyAFolderSoftbenchWrote) {
   for (const std::string& args : {"generate --frames 2 --size 160x120 --quiet --force --out " + mine.string(),
                                   eval + " --overlay " + mine.string() + " --force",
                                   "compare " + Model().string() + " --quiet --force --out " + mine.string(),
-                                  "stress --levels 0 --frames 2 --size 160x120 --quiet --force --out " + mine.string()}) {
+                                  "stress --levels 0 --frames 2 --size 160x120 --quiet --force --out " + mine.string(),
+                                  "learn-curve --levels 2 --cycles 1 --quiet --force --out " + mine.string()}) {
     const CliRun r = Softbench(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_THAT(r.output, HasSubstr("not written by softbench (no .softbench-output in it)")) << args;
