@@ -9,16 +9,15 @@
 
 #include "common/atomic_output.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/common/matchers.h"
 #include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 
 TEST(ExportCliTest, JpegFolderAndLosslessVideoOfADataset) {
-  const ProcessTempDir temp("softbench_export_cli_");
-  fs::create_directories(temp.path());
+  const FreshProcessTempDir temp("softbench_export_cli_");
   const fs::path ds = temp.path() / "ds", log = temp.path() / "log.txt";
   ASSERT_EQ(RunSoftbench("generate --frames 12 --size 160x120 --quiet --out " + ds.string(), log).exit_code, 0);
 

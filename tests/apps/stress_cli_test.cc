@@ -11,16 +11,15 @@
 
 #include "common/atomic_output.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/common/matchers.h"
 #include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 
 TEST(StressCliTest, TwoLevelBlurSweepWritesEveryOutput) {
-  const ProcessTempDir temp("softbench_stress_cli_");
-  fs::create_directories(temp.path());
+  const FreshProcessTempDir temp("softbench_stress_cli_");
   const fs::path out = temp.path() / "sweep";
   const CliRun r = RunSoftbench("stress round_ball --axis blur --levels 0,2 --frames 12 --size 160x120 --no-chan-vese "
                                 "--quiet --out " + out.string(),

@@ -6,28 +6,17 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
-class AtomicOutputTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("softbench_atomic_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
-};
+class AtomicOutputTest : public TempDirTest {};
 
 TEST_F(AtomicOutputTest, CommitMovesStagingIntoPlace) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   {
     AtomicOutputDir dir(out, false);
     std::ofstream(dir.staging() / "a.txt") << "x";
@@ -35,21 +24,21 @@ TEST_F(AtomicOutputTest, CommitMovesStagingIntoPlace) {
     dir.Commit();
   }
   EXPECT_TRUE(fs::exists(out / "a.txt"));
-  EXPECT_EQ(std::distance(fs::directory_iterator(root_), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
 TEST_F(AtomicOutputTest, AbandonedWriteLeavesNothing) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   {
     AtomicOutputDir dir(out, false);
     std::ofstream(dir.staging() / "a.txt") << "x";
   }
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_TRUE(fs::is_empty(root_));
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 TEST_F(AtomicOutputTest, RefusesNonEmptyWithoutForceAndKeepsIt) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   fs::create_directories(out);
   std::ofstream(out / "keep.txt") << "old";
   EXPECT_THAT([&] { AtomicOutputDir dir(out, false); },
@@ -62,7 +51,7 @@ TEST_F(AtomicOutputTest, RefusesNonEmptyWithoutForceAndKeepsIt) {
 }
 
 TEST_F(AtomicOutputTest, ForceReplacesAFolderWithTheMarkerThatCommitWrites) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   {
     AtomicOutputDir first(out, false);
     std::ofstream(first.staging() / "old.txt") << "old";
@@ -76,22 +65,22 @@ TEST_F(AtomicOutputTest, ForceReplacesAFolderWithTheMarkerThatCommitWrites) {
 }
 
 TEST_F(AtomicOutputTest, RefusesMissingParent) {
-  EXPECT_THAT([&] { AtomicOutputDir dir(root_ / "no" / "such" / "ds", false); },
+  EXPECT_THAT([&] { AtomicOutputDir dir(dir_ / "no" / "such" / "ds", false); },
               ThrowsMessage<InputError>(HasSubstr("does not exist")));
 }
 
 TEST_F(AtomicOutputTest, WriteFileAtomicallyReplacesContents) {
-  const fs::path f = root_ / "f.txt";
+  const fs::path f = dir_ / "f.txt";
   WriteFileAtomically(f, "one");
   WriteFileAtomically(f, "two");
   EXPECT_EQ(ReadFile(f), "two");
-  EXPECT_THROW(ReadFile(root_ / "missing.txt"), InputError);
+  EXPECT_THROW(ReadFile(dir_ / "missing.txt"), InputError);
 }
 
 // A writer killed between writing its temporary file and renaming it (a checkpoint at the moment of
 // a SIGKILL) leaves ".NAME.tmp-PID" in the staging folder; the resumed run must not commit it.
 TEST_F(AtomicOutputTest, ResumingRemovesTemporariesOfAKilledWriterAndKeepsTheRest) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   const fs::path staging = AtomicOutputDir::ResumableStaging(out);
   fs::create_directories(staging / "frames");
   for (const fs::path& f : {staging / ".resume.json.tmp-7372", staging / "frames" / ".000003.png.tmp-12",
@@ -110,9 +99,9 @@ TEST_F(AtomicOutputTest, ResumingRemovesTemporariesOfAKilledWriterAndKeepsTheRes
 }
 
 TEST_F(AtomicOutputTest, ResumableStagingIsKeptOnRequestAndFoundAgain) {
-  const fs::path out = root_ / "ds";
+  const fs::path out = dir_ / "ds";
   const fs::path staging = AtomicOutputDir::ResumableStaging(out);
-  EXPECT_EQ(staging, root_ / ".ds.partial");
+  EXPECT_EQ(staging, dir_ / ".ds.partial");
   {
     AtomicOutputDir dir(out, false, StagingMode::kResumable);
     EXPECT_FALSE(dir.found_existing());
@@ -135,9 +124,9 @@ TEST_F(AtomicOutputTest, ResumableStagingIsKeptOnRequestAndFoundAgain) {
   EXPECT_EQ(ReadFile(out / "done.txt"), "all");
   EXPECT_FALSE(fs::exists(staging));
   {
-    AtomicOutputDir dir(root_ / "other", false, StagingMode::kResumable);  // not kept: removed
+    AtomicOutputDir dir(dir_ / "other", false, StagingMode::kResumable);  // not kept: removed
   }
-  EXPECT_FALSE(fs::exists(AtomicOutputDir::ResumableStaging(root_ / "other")));
+  EXPECT_FALSE(fs::exists(AtomicOutputDir::ResumableStaging(dir_ / "other")));
 }
 
 }  // namespace

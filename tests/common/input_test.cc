@@ -12,40 +12,28 @@
 #include "common/json_fields.h"
 #include "common/json_number.h"
 #include "common/output_guard.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
-using ::testing::ThrowsMessage;
 
-class InputTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("softbench_input_" + std::to_string(getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
-};
+class InputTest : public TempDirTest {};
 
 std::string Nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
 TEST_F(InputTest, ReadFileRefusesDevicesFifosAndFilesOverTheLimit) {
   EXPECT_THAT([] { ReadFile("/dev/zero"); }, ThrowsMessage<InputError>(HasSubstr("/dev/zero: not a regular file")));
-  const fs::path fifo = root_ / "fifo";
+  const fs::path fifo = dir_ / "fifo";
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_THAT([&] { ReadFile(fifo); }, ThrowsMessage<InputError>(HasSubstr("fifo: not a regular file")));
-  WriteFileAtomically(root_ / "f.txt", std::string(2000, 'x'));
-  EXPECT_EQ(ReadFile(root_ / "f.txt", 2000).size(), 2000u);
-  EXPECT_THAT([&] { ReadFile(root_ / "f.txt", 1999); },
+  WriteFileAtomically(dir_ / "f.txt", std::string(2000, 'x'));
+  EXPECT_EQ(ReadFile(dir_ / "f.txt", 2000).size(), 2000u);
+  EXPECT_THAT([&] { ReadFile(dir_ / "f.txt", 1999); },
               ThrowsMessage<InputError>(HasSubstr("f.txt: larger than 1999 bytes, the limit for this kind of file")));
-  EXPECT_THAT([&] { ReadFile(root_); }, ThrowsMessage<InputError>(HasSubstr("is a folder, expected a file")));
-  EXPECT_THAT([&] { ReadFile(root_ / "none"); }, ThrowsMessage<InputError>(HasSubstr("cannot open (missing")));
+  EXPECT_THAT([&] { ReadFile(dir_); }, ThrowsMessage<InputError>(HasSubstr("is a folder, expected a file")));
+  EXPECT_THAT([&] { ReadFile(dir_ / "none"); }, ThrowsMessage<InputError>(HasSubstr("cannot open (missing")));
 }
 
 TEST(JsonInputTest, RefusesNestingBeyondTheLimitBeforeBuildingTheValue) {
@@ -111,7 +99,7 @@ TEST(JsonInputTest, MessagesShowAShortValue) {
 }
 
 TEST_F(InputTest, OutputGuardRefusesAnOutputThatIsHoldsOrLiesInsideAnInput) {
-  const fs::path ds = root_ / "ds";
+  const fs::path ds = dir_ / "ds";
   fs::create_directories(ds / "frames");
   const std::vector<fs::path> inputs = {ds / "frames", ds / "sensors.csv"};
   EXPECT_THAT([&] { CheckOutputSparesInputs(ds / "frames", inputs, "--overlay"); },
@@ -123,8 +111,8 @@ TEST_F(InputTest, OutputGuardRefusesAnOutputThatIsHoldsOrLiesInsideAnInput) {
   // Another spelling of the same place: "..", a trailing slash, a symbolic link.
   EXPECT_THROW(CheckOutputSparesInputs(ds / "frames" / ".." / "sensors.csv", inputs, "--out"), InputError);
   EXPECT_THROW(CheckOutputSparesInputs(ds.string() + "/frames/", inputs, "--out"), InputError);
-  fs::create_directory_symlink(ds, root_ / "link");
-  EXPECT_THROW(CheckOutputSparesInputs(root_ / "link" / "frames", inputs, "--out"), InputError);
+  fs::create_directory_symlink(ds, dir_ / "link");
+  EXPECT_THROW(CheckOutputSparesInputs(dir_ / "link" / "frames", inputs, "--out"), InputError);
   // Beside the inputs is fine, also inside the dataset folder itself (not an input here).
   EXPECT_NO_THROW(CheckOutputSparesInputs(ds / "track.csv", inputs, "--out"));
   EXPECT_NO_THROW(CheckOutputSparesInputs(ds / "frames2", inputs, "--out"));

@@ -8,14 +8,12 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/matchers.h"
 #include "tests/dataset/state_csv_columns.h"
 
 namespace softbench::dataset {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::AllOf;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 fs::path TempFile(const std::string& name, const std::string& contents) {
   const fs::path p = fs::temp_directory_path() / ("softbench_dataset_test_" + name);
@@ -25,8 +23,7 @@ fs::path TempFile(const std::string& name, const std::string& contents) {
 
 DatasetInfo ValidInfo() {
   DatasetInfo info;
-  info.scene = "round_ball";
-  info.object = "round_ball";
+  info.scene = info.object = "round_ball";
   info.fps = 30;
   info.width = 320;
   info.height = 240;

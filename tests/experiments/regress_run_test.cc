@@ -16,9 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(RegressRunTest, CacheKeyFollowsTheSceneFileAndTheCaseOnly) {
-  const ProcessTempDir temp("softbench_regress_run_");
+  const FreshProcessTempDir temp("softbench_regress_run_");
   const fs::path& dir = temp.path();
-  fs::create_directories(dir);
   const fs::path scene = dir / "s.json";
   WriteFileAtomically(scene, "{\"name\": \"s\"}");
   Case c{"s", 1, 30, 160, 120};

@@ -9,11 +9,10 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
 
 namespace softbench::experiments {
 namespace {
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 TEST(StressSweepTest, EachAxisSetsItsCameraModelField) {
   sim::CameraModelSpec c;

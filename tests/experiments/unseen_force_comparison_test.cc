@@ -12,13 +12,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
 
 namespace softbench::experiments {
 namespace {
 using ::testing::DoubleNear;
 using ::testing::ElementsAre;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 TEST(UnseenPeaksTest, MidpointsBetweenTrainedLevelsAndOneBeyondTheHighest) {
   // Unsorted, with a repeated level: 90, 96, 100 -> 93, 98 and 100 + 0.15 * (100 - 90).

@@ -13,15 +13,13 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/matchers.h"
 #include "tests/common/process_temp_dir.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::learning {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
-using ::testing::ThrowsMessage;
 
 ContourModel SmallModel(int nodes = 6) {
   const SampleSet all = testing::MakeUniformSamples(80, nodes);

@@ -7,13 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
 
 namespace softbench::learning {
 namespace {
-using ::testing::AllOf;
-using ::testing::HasSubstr;
-using ::testing::Not;
-using ::testing::ThrowsMessage;
 
 TEST(NormalizationTest, MapsTheTrainingRangeToZeroOneAndBack) {
   Eigen::MatrixXd data(2, 3);

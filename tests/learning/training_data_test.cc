@@ -8,16 +8,14 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/matchers.h"
 #include "tests/common/process_temp_dir.h"
 #include "tests/learning/synthetic_contours.h"
 
 namespace softbench::learning {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::AllOf;
-using ::testing::HasSubstr;
 using ::testing::StrEq;
-using ::testing::ThrowsMessage;
 
 // A per-process folder (other build trees may run the same tests at the same time), removed at exit.
 const fs::path& TestRoot() {

@@ -11,6 +11,7 @@
 
 #include "common/atomic_output.h"
 #include "common/error.h"
+#include "tests/common/matchers.h"
 #include "tests/common/process_temp_dir.h"
 
 namespace softbench::report {
@@ -18,16 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::Contains;
 using ::testing::ElementsAre;
-using ::testing::HasSubstr;
 using ::testing::Pair;
-using ::testing::ThrowsMessage;
 
-class DatasetReportTest : public ::testing::Test {
- protected:
-  void SetUp() override { fs::create_directories(dir_); }
-  const ProcessTempDir temp_{"softbench_dataset_report_"};
-  const fs::path& dir_ = temp_.path();
-};
+class DatasetReportTest : public TempDirTest {};
 
 TEST_F(DatasetReportTest, ResultFileIsTheGivenOneElseTheConventionalOneWhenItExists) {
   EXPECT_EQ(ResultFile("/elsewhere/t.csv", dir_, "track.csv"), "/elsewhere/t.csv");

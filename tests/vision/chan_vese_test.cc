@@ -5,13 +5,11 @@
 
 #include "common/error.h"
 #include "synthetic_images.h"
+#include "tests/common/matchers.h"
 #include "vision/metrics.h"
 
 namespace softbench::vision {
 namespace {
-
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 TEST(ChanVeseTest, ShrinksFromTheBorderOntoADisc) {
   testing::EllipseScene s;

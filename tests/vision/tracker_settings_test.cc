@@ -4,12 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
 #include "vision/tracker_settings.h"
 
 namespace softbench::vision {
 namespace {
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
 TrackerSettings FromText(const std::string& text) {
   const nlohmann::json j = ParseJson(text, "suite.json");

@@ -23,27 +23,17 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/error.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 #include "vision/frame_source.h"
 #include "vision/video_decoder_process.h"
 
 namespace softbench::vision {
 namespace {
-
 namespace fs = std::filesystem;
-using ::testing::AllOf;
-using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 
-class VideoDecoderTest : public ::testing::Test {
+class VideoDecoderTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("softbench_video_decoder_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Frame i: a colour gradient and a disc whose position and colour depend on i, so frames
   // differ from one another everywhere a swap or a shift would show.
   static cv::Mat Frame(int i, cv::Size size) {
@@ -67,7 +57,12 @@ class VideoDecoderTest : public ::testing::Test {
     return path;
   }
 
-  fs::path dir_;
+  // A clip the stand-in decoders below are asked to open (none of them reads it).
+  fs::path AnyClip() const { return dir_ / "any.avi"; }
+  // What opening AnyClip() throws when the decoder process `why`.
+  auto RefusedToOpen(const std::string& why) const {
+    return ThrowsMessage<InputError>(AnyClip().string() + ": cannot open as a video (the decoder process " + why + ")");
+  }
 };
 
 TEST_F(VideoDecoderTest, LosslessClipDecodesToTheFramesWrittenInOrder) {
@@ -235,19 +230,14 @@ TEST_F(VideoDecoderTest, DecoderKilledMidStreamEndsTheStreamWithTheSignal) {
 
 TEST_F(VideoDecoderTest, DecoderThatDiesAtOpenIsNamedWithItsSignal) {
   FakeDecoder fake(dir_ / "dies.sh", "kill -ABRT $$");
-  const fs::path clip = dir_ / "any.avi";
-  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
-              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process was killed by "
-                                                        "signal 6 (Aborted))"));
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(AnyClip()); }, RefusedToOpen("was killed by signal 6 (Aborted)"));
 }
 
 TEST_F(VideoDecoderTest, DecoderThatStallsIsStoppedAndLeftNoProcessBehind) {
   const fs::path pid_file = dir_ / "pid";
   FakeDecoder fake(dir_ / "stalls.sh", "echo $$ > '" + pid_file.string() + "'\nexec sleep 60");
-  const fs::path clip = dir_ / "any.avi";
-  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip, std::chrono::milliseconds(300)); },
-              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process sent nothing "
-                                                        "for 300 ms and was stopped)"));
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(AnyClip(), std::chrono::milliseconds(300)); },
+              RefusedToOpen("sent nothing for 300 ms and was stopped"));
   pid_t pid = 0;
   std::ifstream(pid_file) >> pid;
   ASSERT_GT(pid, 0);
@@ -257,18 +247,14 @@ TEST_F(VideoDecoderTest, DecoderThatStallsIsStoppedAndLeftNoProcessBehind) {
 
 TEST_F(VideoDecoderTest, DecoderThatSendsGarbageIsRefused) {
   FakeDecoder fake(dir_ / "garbage.sh", "printf 'not a record, not a record, not a record'");
-  const fs::path clip = dir_ / "any.avi";
-  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
-              ThrowsMessage<InputError>(clip.string() + ": cannot open as a video (the decoder process sent a "
-                                                        "malformed record)"));
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(AnyClip()); }, RefusedToOpen("sent a malformed record"));
 }
 
 TEST_F(VideoDecoderTest, MissingDecoderProgramIsNamed) {
   FakeDecoder fake(dir_ / "unused.sh", "");
   setenv("SOFTBENCH_VIDEO_DECODER", "/nonexistent/softbench-video-decoder", 1);
-  const fs::path clip = dir_ / "any.avi";
-  EXPECT_THAT([&] { VideoDecoderProcess decoder(clip); },
-              ThrowsMessage<InputError>(clip.string() + ": cannot decode the video: the decoder program "
+  EXPECT_THAT([&] { VideoDecoderProcess decoder(AnyClip()); },
+              ThrowsMessage<InputError>(AnyClip().string() + ": cannot decode the video: the decoder program "
                                                         "/nonexistent/softbench-video-decoder cannot be run (No such "
                                                         "file or directory; SOFTBENCH_VIDEO_DECODER may name it)"));
 }
