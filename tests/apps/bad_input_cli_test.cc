@@ -26,6 +26,7 @@
 #include "dataset/dataset.h"
 #include "learning/model_store.h"
 #include "tests/apps/dataset_fixtures.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
@@ -104,10 +105,7 @@ std::string LastLine(const std::string& text) {
 }
 
 // Per-process folder: other build trees run the same test at the same time.
-fs::path Root() {
-  static const fs::path root = fs::temp_directory_path() / ("softbench_bad_input_" + std::to_string(getpid()));
-  return root;
-}
+fs::path Root() { return ProcessFolder("softbench_bad_input_"); }
 
 void Write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -587,8 +585,7 @@ TEST(BadInputCliTest, EveryRowOfTheDocGetsItsError) {
   const fs::path doc = fs::path(SOFTBENCH_SOURCE_DIR) / "docs" / "bad-input.md";
   const std::vector<Row> rows = ReadTable(doc);
   EXPECT_GE(rows.size(), 25u);
-  fs::remove_all(Root());
-  fs::create_directories(Root());
+  EmptyFolder(Root());
   const fs::path ds = MakeValidDataset();
   ASSERT_FALSE(::testing::Test::HasFailure());
 

@@ -21,18 +21,14 @@
 #include "learning/contour_model.h"
 #include "learning/model_store.h"
 #include "learning/samples.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::StartsWith;
-
-// Per-process folder: other build trees run the same test concurrently.
-fs::path Root() {
-  static const fs::path root = fs::temp_directory_path() / ("softbench_compare_cli_" + std::to_string(getpid()));
-  return root;
-}
+// Per-process folder: other build trees run the same test at the same time.
+fs::path Root() { return ProcessFolder("softbench_compare_cli_"); }
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Root() / "run.log"); }
 
@@ -57,6 +53,17 @@ void ExpectScore(const nlohmann::json& j, const std::string& predictor) {
   }
 }
 
+// Runs compare `args` --json Root()/`json_name`: exit code 0, every predictor scored (ExpectScore); the
+// JSON in *j, what the program printed in *output.
+void CompareToJson(const std::string& args, const std::string& json_name, nlohmann::json* j, std::string* output) {
+  const fs::path json = Root() / json_name;
+  const CliRun r = Softbench("compare " + args + " --json " + json.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  *output = r.output;
+  *j = nlohmann::json::parse(ReadFile(json));
+  for (const char* predictor : {"network", "nearest_neighbour", "interpolation"}) ExpectScore(*j, predictor);
+}
+
 // A valid model file whose training dataset does not exist (a tiny network on arbitrary samples).
 fs::path WriteOrphanModel(const fs::path& path, const std::string& gone) {
   learning::SampleSet samples;
@@ -77,8 +84,7 @@ fs::path WriteOrphanModel(const fs::path& path, const std::string& gone) {
 
 // Needs no simulation: every check happens before the compare run starts.
 TEST(CompareCliTest, BadInputIsOneClearLine) {
-  fs::remove_all(Root());
-  fs::create_directories(Root());
+  EmptyFolder(Root());
   const std::string out = " --out " + (Root() / "x").string();
 
   const CliRun both = Softbench("compare " + (Root() / "nope.json").string() + out + " --reuse --force");
@@ -125,8 +131,7 @@ TEST(CompareCliTest, BadInputIsOneClearLine) {
 // (160x120, 90 frames: about one squeeze cycle), tracked, two quick models (on the tracked nodes and on
 // the exact rim markers), compared on 60 and 45 frames at unseen force levels.
 TEST(CompareCliTest, ScoresUnseenForceLevelsAndDrawsThePicture) {
-  fs::remove_all(Root());
-  fs::create_directories(Root());
+  EmptyFolder(Root());
   const std::string data = (Root() / "train").string();
   for (const std::string& args :
        {"generate --scene round_ball --frames 90 --size 160x120 --seed 1 --quiet --out " + data, "track " + data,
@@ -137,15 +142,14 @@ TEST(CompareCliTest, ScoresUnseenForceLevelsAndDrawsThePicture) {
   }
 
   // On the tracked nodes: the same tracker on the compare run, nodes paired on the rest frame.
-  const fs::path json = Root() / "compare.json", picture = Root() / "compare.png";
-  const CliRun r = Softbench("compare " + (Root() / "tracked.json").string() + " --scene round_ball --frames 60 --quiet" +
-                             " --out " + (Root() / "cmp").string() + " --json " + json.string() + " --picture " +
-                             picture.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("nearest_neighbour"));
-  EXPECT_THAT(r.output, HasSubstr("network gain over nearest neighbour"));
-  const nlohmann::json j = nlohmann::json::parse(ReadFile(json));
-  for (const char* predictor : {"network", "nearest_neighbour", "interpolation"}) ExpectScore(j, predictor);
+  const fs::path picture = Root() / "compare.png";
+  nlohmann::json j;
+  std::string output;
+  ASSERT_NO_FATAL_FAILURE(CompareToJson((Root() / "tracked.json").string() + " --scene round_ball --frames 60 --quiet" +
+                                            " --out " + (Root() / "cmp").string() + " --picture " + picture.string(),
+                                        "compare.json", &j, &output));
+  EXPECT_THAT(output, HasSubstr("nearest_neighbour"));
+  EXPECT_THAT(output, HasSubstr("network gain over nearest neighbour"));
   EXPECT_TRUE(j["network_gain_over_nearest_neighbour"]["exact"].is_number());
   EXPECT_GT(j["queries"].get<int>(), 0);
   EXPECT_EQ(j["exact_references"], j["queries"]);
@@ -169,12 +173,10 @@ TEST(CompareCliTest, ScoresUnseenForceLevelsAndDrawsThePicture) {
   EXPECT_TRUE(fs::exists(Root() / "cmp" / "track.csv"));
 
   // On the exact markers: the compare run's own markers, same ids; default picture in the folder.
-  const fs::path mjson = Root() / "markers_compare.json";
-  const CliRun m = Softbench("compare " + (Root() / "markers.json").string() + " --frames 45 --quiet --queries 40" +
-                             " --out " + (Root() / "cmp_markers").string() + " --json " + mjson.string());
-  ASSERT_EQ(m.exit_code, 0) << m.output;
-  const nlohmann::json mj = nlohmann::json::parse(ReadFile(mjson));
-  for (const char* predictor : {"network", "nearest_neighbour", "interpolation"}) ExpectScore(mj, predictor);
+  nlohmann::json mj;
+  ASSERT_NO_FATAL_FAILURE(CompareToJson((Root() / "markers.json").string() + " --frames 45 --quiet --queries 40" +
+                                            " --out " + (Root() / "cmp_markers").string(),
+                                        "markers_compare.json", &mj, &output));
   EXPECT_EQ(mj["tracked_references"], mj["queries"]);  // exact markers are never lost
   EXPECT_TRUE(mj["network_gain_over_nearest_neighbour"]["tracked"].is_number());
   EXPECT_EQ(mj["node_pairing"]["method"], "same ids");
@@ -206,12 +208,10 @@ TEST(CompareCliTest, ScoresUnseenForceLevelsAndDrawsThePicture) {
                                    (Root() / "resampled.json").string());
   ASSERT_EQ(trained.exit_code, 0) << trained.output;
   EXPECT_THAT(trained.output, HasSubstr("contours resampled (angle)"));
-  const fs::path sjson = Root() / "resampled_compare.json";
-  const CliRun s = Softbench("compare " + (Root() / "resampled.json").string() + " --frames 60 --quiet --reuse" +
-                             " --out " + (Root() / "cmp").string() + " --json " + sjson.string());
-  ASSERT_EQ(s.exit_code, 0) << s.output;
-  const nlohmann::json sj = nlohmann::json::parse(ReadFile(sjson));
-  for (const char* predictor : {"network", "nearest_neighbour", "interpolation"}) ExpectScore(sj, predictor);
+  nlohmann::json sj;
+  ASSERT_NO_FATAL_FAILURE(CompareToJson((Root() / "resampled.json").string() + " --frames 60 --quiet --reuse" +
+                                            " --out " + (Root() / "cmp").string(),
+                                        "resampled_compare.json", &sj, &output));
   EXPECT_EQ(sj["node_pairing"]["method"], "resampled");
   EXPECT_EQ(sj["resampling"], "angle");
   EXPECT_EQ(sj["tracked_references"], j["tracked_references"]);

@@ -13,16 +13,14 @@
 
 #include "common/atomic_output.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
-fs::path Root() {
-  static const fs::path root = fs::temp_directory_path() / ("softbench_material_cli_" + std::to_string(getpid()));
-  return root;
-}
+// Per-process folder: other build trees run the same test at the same time.
+fs::path Root() { return ProcessFolder("softbench_material_cli_"); }
 
 class MaterialCliTest : public ::testing::Test {
  protected:

@@ -16,17 +16,14 @@
 #include "dataset/dataset.h"
 #include "tests/apps/cli_runner.h"
 #include "tests/apps/dataset_fixtures.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-
 // Per-process folder: other build trees run the same test at the same time.
-fs::path Root() {
-  static const fs::path root = fs::temp_directory_path() / ("softbench_output_safety_" + std::to_string(getpid()));
-  return root;
-}
+fs::path Root() { return ProcessFolder("softbench_output_safety_"); }
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Root() / "log.txt"); }
 
@@ -46,14 +43,10 @@ class OutputSafetyCliTest : public ::testing::Test {
   // The inputs, made once: a short simulated dataset with a track made from its exact markers, a tiny
   // model trained on it (in its own folder), a copy of a scene, of the ci suite and its baseline, a sweep.
   static void SetUpTestSuite() {
-    fs::remove_all(Root());
-    fs::create_directories(Root());
-    const CliRun gen = Softbench("generate --scene round_ball --frames 12 --size 160x120 --quiet --out " + Ds().string());
-    ASSERT_EQ(gen.exit_code, 0) << gen.output;
-    WriteFileAtomically(Ds() / "track.csv", dataset::TrackToCsv(TrackOfMarkers(Ds(), 12)));
+    EmptyFolder(Root());
+    ASSERT_NO_FATAL_FAILURE(GenerateWithMarkerTrack(Ds(), 12, Root() / "log.txt"));
     fs::create_directories(Model().parent_path());
-    const CliRun train = Softbench("train " + Ds().string() + " --hidden 2 --epochs 3 --out " + Model().string());
-    ASSERT_EQ(train.exit_code, 0) << train.output;
+    ASSERT_NO_FATAL_FAILURE(TrainTinyModel(Ds(), Model(), Root() / "log.txt"));
     const fs::path source(SOFTBENCH_SOURCE_DIR);
     fs::create_directories(Scene().parent_path());
     fs::copy_file(source / "scenes" / "round_ball.json", Scene());

@@ -12,18 +12,14 @@
 #include "dataset/dataset.h"
 #include "tests/apps/cli_runner.h"
 #include "tests/apps/dataset_fixtures.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
-using ::testing::Not;
-
 // Per-process folder: other build trees run the same test at the same time.
-fs::path Root() {
-  static const fs::path root = fs::temp_directory_path() / ("softbench_report_cli_" + std::to_string(getpid()));
-  return root;
-}
+fs::path Root() { return ProcessFolder("softbench_report_cli_"); }
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Root() / "log.txt"); }
 
@@ -38,17 +34,13 @@ int Count(const std::string& text, const std::string& what) {
 class ReportCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    fs::remove_all(Root());
-    fs::create_directories(Root());
+    EmptyFolder(Root());
     ds_ = Root() / "ds";
-    const CliRun gen = Softbench("generate --scene round_ball --frames 24 --size 160x120 --quiet --out " + ds_.string());
-    ASSERT_EQ(gen.exit_code, 0) << gen.output;
-    WriteFileAtomically(ds_ / "track.csv", dataset::TrackToCsv(TrackOfMarkers(ds_, 24)));
+    ASSERT_NO_FATAL_FAILURE(GenerateWithMarkerTrack(ds_, 24, Root() / "log.txt"));
     const CliRun eval = Softbench("eval " + ds_.string() + " --track " + (ds_ / "track.csv").string() + " --no-chan-vese --json " +
                                   (ds_ / "eval.json").string() + " --per-frame " + (ds_ / "eval-per-frame.csv").string());
     ASSERT_EQ(eval.exit_code, 0) << eval.output;
-    const CliRun train = Softbench("train " + ds_.string() + " --hidden 2 --epochs 3 --out " + (Root() / "model.json").string());
-    ASSERT_EQ(train.exit_code, 0) << train.output;
+    ASSERT_NO_FATAL_FAILURE(TrainTinyModel(ds_, Root() / "model.json", Root() / "log.txt"));
   }
   static void TearDownTestSuite() { fs::remove_all(Root()); }
   static fs::path ds_;
