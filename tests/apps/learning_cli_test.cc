@@ -62,6 +62,13 @@ std::string RunSoftbench(const std::vector<std::string>& args) { return RunInPro
 // The InputError message of `softbench ARGS`, or "" when it succeeds.
 std::string ErrorOf(const std::vector<std::string>& args) { return InputErrorOf(AddLearningCommands, args); }
 
+// The error of predict with `model` at p = 1,2,3 and f = 4,5,6, and the arguments `more`.
+std::string PredictErrorOf(const fs::path& model, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> args = {"predict", model.string(), "--p", "1,2,3", "--f", "4,5,6"};
+  args.insert(args.end(), more.begin(), more.end());
+  return ErrorOf(args);
+}
+
 const fs::path& TrainedModel() {
   static const fs::path model = [] {
     const fs::path dir = MakeDataset("trained");
@@ -153,7 +160,7 @@ TEST(LearningCliTest, PredictTakesARecordedFramesReadingAndDrawsItOverTheFrame) 
   EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string(), "--frame", "400"}),
               HasSubstr("--frame = 400, expected 0..399"));
   EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string()}), HasSubstr("--dataset needs --frame N"));
-  EXPECT_THAT(ErrorOf({"predict", model.string(), "--p", "1,2,3", "--f", "4,5,6", "--picture", picture.string()}),
+  EXPECT_THAT(PredictErrorOf(model, {"--picture", picture.string()}),
               HasSubstr("--picture needs --dataset and --frame"));
   EXPECT_THAT(ErrorOf({"predict", model.string(), "--dataset", dir.string(), "--frame", "10", "--picture",
                        (dir / "sensors.csv").string()}),
@@ -222,19 +229,17 @@ TEST(LearningCliTest, RejectsTruncatedOtherVersionAndOtherNodeCountModels) {
   const fs::path dir = TrainedModel().parent_path();
   const std::string text = ReadFile(TrainedModel());
   WriteFileAtomically(dir / "cut.json.bad", text.substr(0, text.size() - 40));
-  EXPECT_THAT(ErrorOf({"predict", (dir / "cut.json.bad").string(), "--p", "1,2,3", "--f", "4,5,6"}),
-              HasSubstr("cut.json.bad: not valid JSON ("));
-  std::string v2 = text;
-  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 9");
-  WriteFileAtomically(dir / "v9.json.bad", v2);
-  EXPECT_THAT(ErrorOf({"predict", (dir / "v9.json.bad").string(), "--p", "1,2,3", "--f", "4,5,6"}),
-              HasSubstr("v9.json.bad: version = 9, expected 1"));
-  EXPECT_THAT(ErrorOf({"predict", TrainedModel().string(), "--p", "1,2,3", "--f", "4,5,6", "--nodes", "12"}),
-              HasSubstr("model.json: node_count = 10, expected 12"));
-  std::string nodes = text;
-  nodes.replace(nodes.find("\"node_count\": 10"), 16, "\"node_count\": 12");
-  WriteFileAtomically(dir / "nodes.json.bad", nodes);
-  EXPECT_THAT(ErrorOf({"predict", (dir / "nodes.json.bad").string(), "--p", "1,2,3", "--f", "4,5,6"}),
+  EXPECT_THAT(PredictErrorOf(dir / "cut.json.bad"), HasSubstr("cut.json.bad: not valid JSON ("));
+  // The error of predict with the model `text` with `from` replaced by `to`, written to `name`.
+  const auto error_with = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(), to);
+    WriteFileAtomically(dir / name, changed);
+    return PredictErrorOf(dir / name);
+  };
+  EXPECT_THAT(error_with("v9.json.bad", "\"version\": 1", "\"version\": 9"), HasSubstr("v9.json.bad: version = 9, expected 1"));
+  EXPECT_THAT(PredictErrorOf(TrainedModel(), {"--nodes", "12"}), HasSubstr("model.json: node_count = 10, expected 12"));
+  EXPECT_THAT(error_with("nodes.json.bad", "\"node_count\": 10", "\"node_count\": 12"),
               HasSubstr("nodes.json.bad: network.outputs = 20, expected 24 (2 × node_count)"));
 }
 

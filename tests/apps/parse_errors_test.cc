@@ -14,21 +14,29 @@ using ::testing::HasSubstr;
 const std::vector<std::string> kCommands = {"generate", "track", "eval", "train"};
 
 TEST(ParseErrorsTest, CommonMistakesAreSaidInWordsWithTheHelpPageToRead) {
-  EXPECT_EQ(ExplainParseError("--json: At Most 1 required but received 2", "eval", kCommands, {}),
-            "eval: --json is given 2 times; give it once (see softbench eval --help)");
-  EXPECT_EQ(ExplainParseError("Could not convert: --frames = abc", "generate", kCommands, {}),
-            "generate: --frames = 'abc': not a number (see softbench generate --help)");
-  EXPECT_EQ(ExplainParseError("The following argument was not expected: --bogus", "eval", kCommands, {}),
-            "eval: unknown option --bogus (see softbench eval --help)");
-  EXPECT_EQ(ExplainParseError("The following arguments were not expected: a b", "track", kCommands, {}),
-            "track: unexpected arguments a, b (see softbench track --help)");
-  EXPECT_EQ(ExplainParseError("The following arguments were not expected: 3 --frams", "generate", kCommands, {}),
-            "generate: unknown option --frams (see softbench generate --help)");
-  EXPECT_EQ(ExplainParseError("input is required", "track", kCommands, {}),
-            "track: missing INPUT (see softbench track --help)");
-  // What CLI11 already says well stays as it is.
-  EXPECT_EQ(ExplainParseError("--scene excludes --sweep", "generate", kCommands, {}),
-            "generate: --scene excludes --sweep (see softbench generate --help)");
+  struct Mistake {
+    const char* cli11_says;
+    const char* command;
+    const char* explained;
+  };
+  const Mistake mistakes[] = {
+      {"--json: At Most 1 required but received 2", "eval",
+       "eval: --json is given 2 times; give it once (see softbench eval --help)"},
+      {"Could not convert: --frames = abc", "generate",
+       "generate: --frames = 'abc': not a number (see softbench generate --help)"},
+      {"The following argument was not expected: --bogus", "eval",
+       "eval: unknown option --bogus (see softbench eval --help)"},
+      {"The following arguments were not expected: a b", "track",
+       "track: unexpected arguments a, b (see softbench track --help)"},
+      {"The following arguments were not expected: 3 --frams", "generate",
+       "generate: unknown option --frams (see softbench generate --help)"},
+      {"input is required", "track", "track: missing INPUT (see softbench track --help)"},
+      // What CLI11 already says well stays as it is.
+      {"--scene excludes --sweep", "generate", "generate: --scene excludes --sweep (see softbench generate --help)"},
+  };
+  for (const Mistake& m : mistakes) {
+    EXPECT_EQ(ExplainParseError(m.cli11_says, m.command, kCommands, {}), m.explained) << m.cli11_says;
+  }
 }
 
 TEST(ParseErrorsTest, AMistypedCommandIsNamedWithTheClosestOne) {

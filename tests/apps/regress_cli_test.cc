@@ -10,19 +10,19 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_output.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/common/matchers.h"
+#include "tests/common/process_temp_dir.h"
 
 namespace softbench {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using ::testing::HasSubstr;
-using ::testing::Not;
-using ::testing::StartsWith;
 
 // Per-process folder: ctest runs test cases in parallel, other build trees run the same tests.
 fs::path Root(const std::string& test) {
@@ -38,13 +38,8 @@ fs::path Write(const fs::path& path, const std::string& text) {
   return path;
 }
 
-class RegressBadInputTest : public ::testing::Test {
+class RegressBadInputTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
   // Runs regress on `suite` (written to a file) and expects exit code 2 and one line starting with
   // "error: " + `message`.
   void ExpectError(const std::string& args, const std::string& message) {
@@ -56,7 +51,7 @@ class RegressBadInputTest : public ::testing::Test {
     EXPECT_FALSE(fs::exists(root_ / "cache")) << "nothing simulated before the inputs are checked";
   }
   fs::path Suite(const std::string& name, const json& j) { return Write(root_ / name, j.dump(2)); }
-  const fs::path root_ = Root("bad");
+  const fs::path& root_ = dir_;
 };
 
 TEST_F(RegressBadInputTest, SuiteFileErrorsNameTheFileAndTheField) {
@@ -144,29 +139,29 @@ TEST_F(RegressBadInputTest, BaselineFileErrorsNameTheFileAndTheField) {
                      {"version", 1},
                      {"suite", "ci"},
                      {"results", {{"round_ball/seed1/240f/160x120", {{"ng.E", 0.01}}}}}};
-  json text_value = good;
-  text_value["results"]["round_ball/seed1/240f/160x120"]["ng.E"] = "small";
-  const fs::path a = Write(root_ / "a.baseline.json", text_value.dump());
-  ExpectError(suite.string() + " --baseline " + a.string(),
-              a.string() + ": results.round_ball/seed1/240f/160x120.ng.E = \"small\", expected a number or null");
-
-  json other = good;
-  other["suite"] = "full";
-  const fs::path b = Write(root_ / "b.baseline.json", other.dump());
-  ExpectError(suite.string() + " --baseline " + b.string(),
-              b.string() + ": suite = \"full\", expected \"ci\" (the baseline of another suite)");
-
-  json unknown_metric = good;
-  unknown_metric["results"]["round_ball/seed1/240f/160x120"]["ng.speed"] = 1;
-  const fs::path c = Write(root_ / "c.baseline.json", unknown_metric.dump());
-  ExpectError(suite.string() + " --baseline " + c.string(),
-              c.string() + ": unknown metric results.round_ball/seed1/240f/160x120.ng.speed");
-
-  json format = good;
-  format["format"] = "softbench-suite";
-  const fs::path d = Write(root_ / "d.baseline.json", format.dump());
-  ExpectError(suite.string() + " --baseline " + d.string(),
-              d.string() + ": format = \"softbench-suite\", expected \"softbench-regress-baseline\"");
+  // The good baseline with the value at `keys` set to `value`, written to a.baseline.json, b... in turn.
+  struct BadBaseline {
+    std::vector<std::string> keys;
+    json value;
+    std::string error;  // after "FILE: "
+  };
+  const BadBaseline bad[] = {
+      {{"results", "round_ball/seed1/240f/160x120", "ng.E"}, "small",
+       "results.round_ball/seed1/240f/160x120.ng.E = \"small\", expected a number or null"},
+      {{"suite"}, "full", "suite = \"full\", expected \"ci\" (the baseline of another suite)"},
+      {{"results", "round_ball/seed1/240f/160x120", "ng.speed"}, 1,
+       "unknown metric results.round_ball/seed1/240f/160x120.ng.speed"},
+      {{"format"}, "softbench-suite", "format = \"softbench-suite\", expected \"softbench-regress-baseline\""},
+  };
+  char name = 'a';
+  for (const BadBaseline& b : bad) {
+    json baseline = good;
+    json* at = &baseline;
+    for (const std::string& key : b.keys) at = &(*at)[key];
+    *at = b.value;
+    const fs::path file = Write(root_ / (std::string(1, name++) + ".baseline.json"), baseline.dump());
+    ExpectError(suite.string() + " --baseline " + file.string(), file.string() + ": " + b.error);
+  }
 
   ExpectError(suite.string() + " --baseline " + Write(root_ / "e.baseline.json", good.dump()).string() +
                   " --scene paper_ball",

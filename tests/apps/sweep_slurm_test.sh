@@ -151,6 +151,23 @@ wait_for_frames() {
   done
   return 1
 }
+# find_softbench TEXT LIST [ARG...]: up to 30 s, until one of the pids that LIST ARG... prints is a
+# softbench process whose command line (arguments joined by spaces) holds TEXT (empty: any); prints its
+# pid, nothing when there was none.
+find_softbench() {
+  local text=$1 i pid comm
+  shift
+  for ((i = 0; i < 600; i++)); do
+    for pid in $("$@"); do
+      read -r comm 2> /dev/null < "/proc/$pid/comm" && [ "$comm" = softbench ] || continue
+      [[ "$(tr '\0' ' ' 2> /dev/null < "/proc/$pid/cmdline")" == *"$text"* ]] && { echo "$pid"; return 0; }
+    done
+    sleep 0.05
+  done
+  return 0
+}
+slurm_task_pids() { scontrol listpids "$1" 2> /dev/null | awk 'NR > 1 {print $1}'; }  # JOB
+all_pids() { local p; for p in /proc/[0-9]*; do echo "${p#/proc/}"; done; }
 # check_killed OUT NAME WHO: after the SIGKILL, the job's staging folder is there, part-written; notes
 # the inode of its first frame for check_resumed.
 declare -A killed_job killed_inode
@@ -304,13 +321,7 @@ say "submitted: array job $array (tasks ${array}_0, ${array}_1) and merge job $m
 # Task 1's softbench (one process runs all of its shard's jobs), found through Slurm's own pid list.
 wait_state "${array}_1" 60 RUNNING
 task1=$(job_field "${array}_1" JobId)  # the task's own job id
-victim='' i=0
-while [ -z "$victim" ] && ((i++ < 600)); do
-  for pid in $(scontrol listpids "$task1" 2> /dev/null | awk 'NR > 1 {print $1}'); do
-    read -r comm 2> /dev/null < "/proc/$pid/comm" && [ "$comm" = softbench ] && victim=$pid
-  done
-  [ -n "$victim" ] || sleep 0.05
-done
+victim=$(find_softbench '' slurm_task_pids "$task1")
 [ -n "$victim" ] || fail "task ${array}_1: no softbench process in scontrol listpids $task1"
 job=$(wait_for_frames "$B") || fail "task ${array}_1 wrote no frames in 60 s"
 kill -KILL "$victim"
@@ -331,14 +342,7 @@ scontrol resume "${array}_0"
 # --- 3. GNU parallel, meanwhile (the requeued task may start only cred_expire + 1 s after the requeue) --
 parallel -j2 "$softbench" generate --quiet --sweep "$sweep" --shard {}/2 --out "$C" ::: 0 1 > "$tmp/log/parallel.log" 2>&1 &
 parallel_pid=$!
-victim='' i=0
-while [ -z "$victim" ] && ((i++ < 600)); do
-  for p in /proc/[0-9]*; do
-    read -r comm 2> /dev/null < "$p/comm" && [ "$comm" = softbench ] || continue
-    [[ "$(tr '\0' ' ' 2> /dev/null < "$p/cmdline")" == *" --shard 1/2 --out $C "* ]] && victim=${p#/proc/}
-  done
-  [ -n "$victim" ] || sleep 0.05
-done
+victim=$(find_softbench " --shard 1/2 --out $C " all_pids)
 [ -n "$victim" ] || fail "parallel: no softbench process of shard 1/2"
 job=$(wait_for_frames "$C") || fail "parallel: shard 1 wrote no frames in 60 s"
 kill -KILL "$victim"

@@ -27,6 +27,13 @@ class VerifyCliTest : public ScratchTest {};
 
 CliRun Softbench(const std::string& args) { return RunSoftbench(args, Scratch("log.txt")); }
 
+// What `verify DIR` printed, expecting exit code `exit_code`.
+std::string VerifyOutput(const fs::path& dir, int exit_code) {
+  const CliRun r = Softbench("verify " + dir.string());
+  EXPECT_EQ(r.exit_code, exit_code) << r.output;
+  return r.output;
+}
+
 std::string Generate(int frames) {
   return "generate --quiet --scene round_ball --size 160x120 --seed 5 --frames " + std::to_string(frames);
 }
@@ -46,17 +53,13 @@ TEST_F(VerifyCliTest, AGeneratedDatasetVerifiesAndItsManifestIsSha256sumFormat) 
                         "truth/contours.csv", "truth/markers.csv", "truth/grid.csv", "truth/state.csv", "dataset.json"}) {
     EXPECT_THAT(manifest, HasSubstr("  " + std::string(f) + "\n")) << f;
   }
-  const CliRun r = Softbench("verify " + ds.string());
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("18 files checked, all as written"));
+  EXPECT_THAT(VerifyOutput(ds, 0), HasSubstr("18 files checked, all as written"));
   // The same file checks without softbench (coreutils).
   const std::string cmd = "cd " + ds.string() + " && sha256sum --quiet -c manifest.sha256 >/dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   // A file added later (a track.csv) is a note, not damage.
   WriteFileAtomically(ds / "track.csv", "frame,node,x,y,status\n");
-  const CliRun noted = Softbench("verify " + ds.string());
-  EXPECT_EQ(noted.exit_code, 0) << noted.output;
-  EXPECT_THAT(noted.output, HasSubstr("note: 1 file(s) not in the manifest (added later?), e.g. track.csv"));
+  EXPECT_THAT(VerifyOutput(ds, 0), HasSubstr("note: 1 file(s) not in the manifest (added later?), e.g. track.csv"));
 }
 
 TEST_F(VerifyCliTest, ListsMissingAndDamagedFilesByNameWithExitCode1) {
@@ -65,12 +68,11 @@ TEST_F(VerifyCliTest, ListsMissingAndDamagedFilesByNameWithExitCode1) {
   fs::remove(ds / "frames" / "000002.png");
   Damage(ds / "truth" / "mask" / "000001.png");
   Damage(ds / "sensors.csv");
-  const CliRun r = Softbench("verify " + ds.string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("missing  frames/000002.png\n"));
-  EXPECT_THAT(r.output, HasSubstr("damaged  truth/mask/000001.png (SHA-256 differs from manifest.sha256)\n"));
-  EXPECT_THAT(r.output, HasSubstr("damaged  sensors.csv"));
-  EXPECT_THAT(r.output, HasSubstr("error: " + ds.string() + ": 3 file(s) missing or damaged (listed above)"));
+  const std::string out = VerifyOutput(ds, 1);
+  EXPECT_THAT(out, HasSubstr("missing  frames/000002.png\n"));
+  EXPECT_THAT(out, HasSubstr("damaged  truth/mask/000001.png (SHA-256 differs from manifest.sha256)\n"));
+  EXPECT_THAT(out, HasSubstr("damaged  sensors.csv"));
+  EXPECT_THAT(out, HasSubstr("error: " + ds.string() + ": 3 file(s) missing or damaged (listed above)"));
 }
 
 TEST_F(VerifyCliTest, AManifestThatLeavesOutAFrameIsMissingThatFrame) {
@@ -82,24 +84,17 @@ TEST_F(VerifyCliTest, AManifestThatLeavesOutAFrameIsMissingThatFrame) {
   const size_t begin = manifest.rfind('\n', at) + 1;
   manifest.erase(begin, at + std::string("  frames/000001.png\n").size() - begin);
   WriteFileAtomically(ds / "manifest.sha256", manifest);
-  const CliRun r = Softbench("verify " + ds.string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("missing  frames/000001.png\n"));
+  EXPECT_THAT(VerifyOutput(ds, 1), HasSubstr("missing  frames/000001.png\n"));
 }
 
 TEST_F(VerifyCliTest, UnreadableInputIsExitCode2) {
   const fs::path ds = Scratch("ds");
   ASSERT_EQ(Softbench(Generate(2) + " --out " + ds.string()).exit_code, 0);
   WriteFileAtomically(ds / "manifest.sha256", "not a manifest\n");
-  CliRun r = Softbench("verify " + ds.string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("manifest.sha256 line 1: expected 'SHA256  PATH'"));
+  EXPECT_THAT(VerifyOutput(ds, 2), HasSubstr("manifest.sha256 line 1: expected 'SHA256  PATH'"));
   fs::remove(ds / "manifest.sha256");
-  r = Softbench("verify " + ds.string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("manifest.sha256: no such file"));
-  r = Softbench("verify " + Scratch("nothing").string());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(VerifyOutput(ds, 2), HasSubstr("manifest.sha256: no such file"));
+  VerifyOutput(Scratch("nothing"), 2);
 }
 
 // An interrupted run whose saved frame was deleted (or damaged) must not resume into a dataset

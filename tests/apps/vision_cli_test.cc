@@ -121,11 +121,7 @@ TEST(VisionCliTest, TrackAddsGridNodesOnAGriddedDataset) {
 }
 
 TEST(VisionCliTest, EvalKeepsGridNodesOutOfTheContour) {
-  EllipseScene base;
-  base.size = {200, 150};
-  base.centre = {100, 75};
-  base.a = 55;
-  base.b = 40;
+  EllipseScene base{/*size=*/{200, 150}, /*centre=*/{100, 75}, /*a=*/55, /*b=*/40};
   base.exponent = 6;
   base.grid = true;
   const fs::path dir = vision::testing::MakeEllipseDataset("grid_eval", 20, base);
