@@ -157,30 +157,15 @@ struct PredictFlags {
   std::string picture;       // with `dataset`: the frame with the predicted (and exact) contour drawn
 };
 
-// Fig. 12 of the paper as a picture: the frame whose sensors were given, the contour the model
-// predicts from them (magenta) and, on a simulated dataset, the exact contour (green), with the
-// prediction's mean distance to it.
+// Fig. 12 of the paper as a picture (report::DrawPrediction), and the prediction's error on the terminal.
 void DrawPrediction(const PredictFlags& flags, const dataset::DatasetInfo& info,
                     const std::vector<dataset::Point2>& predicted) {
-  const dataset::DatasetPaths paths{flags.dataset};
-  const int f = *flags.frame;
-  const cv::Mat frame = cv::imread(paths.Frame(f).string(), cv::IMREAD_COLOR);
-  if (frame.empty()) throw InputError(paths.Frame(f).string() + ": missing or unreadable frame");
-  report::OverlayLayers layers;
-  layers.predicted_contour = predicted;
-  layers.label = "frame " + std::to_string(f);
-  if (info.has_truth) {
-    layers.exact_contour = dataset::ReadContours(paths.Contours(), info.frame_count)[f];
-    if (!layers.exact_contour.empty()) {
-      const learning::ContourError e = learning::CompareToPolygon(predicted, layers.exact_contour);
-      char text[96];
-      std::snprintf(text, sizeof text, ": predicted %.2f px mean, %.2f px Hausdorff", e.mean_px, e.hausdorff_px);
-      layers.label += text;
-      std::printf("frame %d: predicted contour %.3f px mean, %.3f px Hausdorff from the exact one\n", f, e.mean_px,
-                  e.hausdorff_px);
-    }
+  const report::PredictionPicture picture = report::DrawPrediction(flags.dataset, info, *flags.frame, predicted);
+  if (picture.error) {
+    std::printf("frame %d: predicted contour %.3f px mean, %.3f px Hausdorff from the exact one\n", *flags.frame,
+                picture.error->mean_px, picture.error->hausdorff_px);
   }
-  dataset::WriteImageFile(flags.picture, report::DrawOverlay(frame, layers, report::OverlayScale(info.width)));
+  dataset::WriteImageFile(flags.picture, picture.image);
   std::printf("picture: %s\n", flags.picture.c_str());
 }
 

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "common/error.h"
 
 namespace softbench::report {
 
@@ -54,6 +58,27 @@ cv::Mat DrawOverlay(const cv::Mat& frame, const OverlayLayers& layers, int scale
     cv::putText(image, text, {8, y}, cv::FONT_HERSHEY_SIMPLEX, 0.5, color, 1, cv::LINE_AA);
   }
   return image;
+}
+
+PredictionPicture DrawPrediction(const std::filesystem::path& root, const dataset::DatasetInfo& info, int frame,
+                                 const std::vector<dataset::Point2>& predicted) {
+  const dataset::DatasetPaths paths{root};
+  const cv::Mat image = cv::imread(paths.Frame(frame).string(), cv::IMREAD_COLOR);
+  if (image.empty()) throw InputError(paths.Frame(frame).string() + ": missing or unreadable frame");
+  PredictionPicture picture;
+  OverlayLayers layers;
+  layers.predicted_contour = predicted;
+  layers.label = "frame " + std::to_string(frame);
+  if (info.has_truth) {
+    layers.exact_contour = dataset::ReadContours(paths.Contours(), info.frame_count)[frame];
+    if (!layers.exact_contour.empty()) {
+      picture.error = learning::CompareToPolygon(predicted, layers.exact_contour);
+      layers.label += fmt::format(": predicted {:.2f} px mean, {:.2f} px Hausdorff", picture.error->mean_px,
+                                  picture.error->hausdorff_px);
+    }
+  }
+  picture.image = DrawOverlay(image, layers, OverlayScale(info.width));
+  return picture;
 }
 
 }  // namespace softbench::report
