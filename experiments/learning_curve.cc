@@ -115,6 +115,7 @@ struct Run {
   std::vector<int> query_frames;  // squeezing frames
   Eigen::MatrixXd query_inputs;
   std::vector<std::vector<dataset::Point2>> exact;  // per query: the exact visible boundary
+  std::vector<std::vector<dataset::Point2>> markers;  // per query: the exact markers (the model's nodes)
   double marker_floor_px = NAN;  // the query frames' exact markers against their boundary
 };
 
@@ -145,6 +146,7 @@ Run Simulate(const sim::Scene& scene, const fs::path& dir, const LearningCurveOp
     const cv::Mat mask = cv::imread(paths.Mask(f).string(), cv::IMREAD_GRAYSCALE);
     if (mask.empty()) throw InputError(paths.Mask(f).string() + ": missing or unreadable mask");
     run.exact.push_back(ExactBoundary(mask));
+    run.markers.push_back(markers.frames[f].nodes);
     floor_sum += learning::CompareToPolygon(markers.frames[f].nodes, run.exact.back()).mean_px;
   }
   if (!run.query_frames.empty()) run.marker_floor_px = floor_sum / run.query_frames.size();
@@ -226,12 +228,22 @@ LearningCurveResult RunLearningCurve(const LearningCurveOptions& o, const fs::pa
       point.queries = static_cast<int>(runs[r].query_frames.size());
       point.train_mse = outcome.scg.train_error;
       if (point.queries > 0) {
-        const learning::ComparisonResult c =
-            learning::CompareWithBaselines(outcome.model, used, runs[r].query_inputs, {}, runs[r].exact);
+        // The markers are picked on each run's rest pose: the same material points only where the hand
+        // (and so the settled object) is the same, which the changed grasp is not.
+        const bool same_markers = plan.runs[r].first != "grasp" && runs[r].samples.node_count == used.node_count;
+        const learning::ComparisonResult c = learning::CompareWithBaselines(
+            outcome.model, used, runs[r].query_inputs, same_markers ? runs[r].markers : decltype(runs[r].markers){},
+            runs[r].exact);
         point.exact_mean_px = {c.network.exact.mean_px, c.nearest_neighbour.exact.mean_px, c.interpolation.exact.mean_px,
                                c.ridge.exact.mean_px};
+        point.marker_mean_px.fill(NAN);
+        if (same_markers) {
+          point.marker_mean_px = {c.network.tracked.mean_px, c.nearest_neighbour.tracked.mean_px,
+                                  c.interpolation.tracked.mean_px, c.ridge.tracked.mean_px};
+        }
       } else {
         point.exact_mean_px.fill(NAN);
+        point.marker_mean_px.fill(NAN);
       }
       result.points.push_back(point);
     }
@@ -251,6 +263,7 @@ nlohmann::json LearningCurveToJson(const LearningCurveResult& r) {
                         {"network_train_mse", NumberOrNull(p.train_mse)}};
     for (size_t i = 0; i < kCurvePredictors.size(); ++i) {
       e["exact_mean_px"][kCurvePredictors[i]] = NumberOrNull(p.exact_mean_px[i]);
+      e["marker_mean_px"][kCurvePredictors[i]] = NumberOrNull(p.marker_mean_px[i]);
     }
     j["points"].push_back(e);
   }
@@ -308,12 +321,15 @@ std::vector<PlotJob> LearningCurvePlots(const LearningCurveResult& r, const fs::
 }
 
 std::string LearningCurveTable(const LearningCurveResult& r) {
-  std::string text = fmt::sprintf("%-4s %-14s %7s %9s %9s %9s %9s %10s\n", "K", "test set", "queries", "network",
-                                  "NN", "interp", "ridge", "NN gain");
+  std::string text = "mean px against the exact boundary | against the exact markers (node to node)\n";
+  text += fmt::sprintf("%-4s %-14s %7s %8s %8s %8s %8s %8s | %8s %8s %8s %8s %8s\n", "K", "test set", "queries",
+                       "network", "NN", "interp", "ridge", "NN gain", "network", "NN", "interp", "ridge", "NN gain");
   for (const CurvePoint& p : r.points) {
-    const double gain = 1 - p.exact_mean_px[0] / p.exact_mean_px[1];
-    text += fmt::sprintf("%-4d %-14s %7d %9.3f %9.3f %9.3f %9.3f %+9.1f%%\n", p.cycles, p.test_set.c_str(), p.queries,
-                         p.exact_mean_px[0], p.exact_mean_px[1], p.exact_mean_px[2], p.exact_mean_px[3], 100 * gain);
+    const auto& e = p.exact_mean_px;
+    const auto& m = p.marker_mean_px;
+    text += fmt::sprintf("%-4d %-14s %7d %8.3f %8.3f %8.3f %8.3f %+7.1f%% | %8.3f %8.3f %8.3f %8.3f %+7.1f%%\n",
+                         p.cycles, p.test_set.c_str(), p.queries, e[0], e[1], e[2], e[3], 100 * (1 - e[0] / e[1]),
+                         m[0], m[1], m[2], m[3], 100 * (1 - m[0] / m[1]));
   }
   for (const auto& [set, px] : r.marker_floor_px) {
     text += fmt::sprintf("exact markers against the %s set's boundary (the floor of any marker model): %.3f px\n",

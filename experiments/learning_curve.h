@@ -41,13 +41,16 @@ struct LearningCurveOptions {
 inline constexpr std::array<const char*, 4> kCurvePredictors = {"network", "nearest_neighbour", "interpolation",
                                                                  "ridge"};
 
-// One model (K cycles) on one test set: each predictor's mean distance (px) of its contour to the exact
-// boundary over the test set's squeezing frames.
+// One model (K cycles) on one test set, over the test set's squeezing frames: each predictor's mean
+// distance (px) of its contour to the exact visible boundary, and its mean node-to-node error against
+// the frame's exact markers (what the model predicts; no floor: hidden markers count as they are; NaN on
+// the changed grasp, whose rest pose picks other markers).
 struct CurvePoint {
   int cycles = 0;
   std::string test_set;  // "interpolation", "extrapolation", "grasp"
   int queries = 0;
   std::array<double, 4> exact_mean_px{};
+  std::array<double, 4> marker_mean_px{};
   double train_mse = 0;  // the network's, normalised outputs
 };
 
