@@ -53,6 +53,12 @@ std::vector<int> ChosenLevels(int k, int n) {
   return chosen;
 }
 
+std::vector<double> PeaksOf(const sim::Scene& scene) {
+  std::vector<double> peaks;
+  for (const sim::CycleSpec& c : scene.script.cycles) peaks.push_back(c.peak_deg);
+  return peaks;
+}
+
 double MeanPeak(const sim::Scene& scene) {
   double sum = 0;
   for (const sim::CycleSpec& c : scene.script.cycles) sum += c.peak_deg;
@@ -200,20 +206,14 @@ LearningCurveResult RunLearningCurve(const LearningCurveOptions& o, const fs::pa
   std::vector<Run> runs;
   for (const auto& [name, scene] : plan.runs) {
     say("simulating " + name + ": " + std::to_string(scene.script.cycles.size()) + " cycles, peaks " +
-        JoinDegrees([&] {
-          std::vector<double> p;
-          for (const sim::CycleSpec& c : scene.script.cycles) p.push_back(c.peak_deg);
-          return p;
-        }()) + " deg, " + std::to_string(scene.render.frames) + " frames");
+        JoinDegrees(PeaksOf(scene)) + " deg, " + std::to_string(scene.render.frames) + " frames");
     runs.push_back(Simulate(scene, folder / name, o));
   }
   LearningCurveResult result;
   result.scene = plan.base.name;
-  for (const sim::CycleSpec& c : plan.runs[0].second.script.cycles) result.trained_peaks_deg.push_back(c.peak_deg);
+  result.trained_peaks_deg = PeaksOf(plan.runs[0].second);
   for (size_t r = 1; r < runs.size(); ++r) {
-    std::vector<double> peaks;
-    for (const sim::CycleSpec& c : runs[r].scene.script.cycles) peaks.push_back(c.peak_deg);
-    result.test_peaks_deg.emplace_back(plan.runs[r].first, peaks);
+    result.test_peaks_deg.emplace_back(plan.runs[r].first, PeaksOf(runs[r].scene));
     result.marker_floor_px.emplace_back(plan.runs[r].first, runs[r].marker_floor_px);
   }
   for (const int k : o.cycle_counts) {
