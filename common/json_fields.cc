@@ -44,10 +44,7 @@ double JsonFields::NumberIn(const json& v, const std::string& name, double lo, d
 }
 
 long long JsonFields::IntegerIn(const json& v, const std::string& name, long long lo, long long hi) const {
-  const bool in_range = v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<long long>::max()) &&
-                                                     v.get<long long>() >= lo && v.get<long long>() <= hi
-                        : v.is_number_integer() ? v.get<long long>() >= lo && v.get<long long>() <= hi
-                                                : false;
+  const bool in_range = FitsIn<long long>(v) && v.get<long long>() >= lo && v.get<long long>() <= hi;
   if (!in_range) Fail(source_, name, v, fmt::format("an integer in [{}, {}]", lo, hi));
   return v.get<long long>();
 }

@@ -101,14 +101,20 @@ std::string IntegerRangeText() {
          std::to_string(std::numeric_limits<T>::max()) + "]";
 }
 
+// An integer JSON value that an integral T holds exactly.
+template <typename T>
+bool FitsIn(const nlohmann::json& v) {
+  if (!v.is_number_integer()) return false;
+  return v.is_number_unsigned()
+             ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
+             : v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min()) &&
+                   (std::is_unsigned_v<T> || v.get<int64_t>() <= int64_t(std::numeric_limits<T>::max()));
+}
+
 template <typename T>
 T JsonFields::Integral(const nlohmann::json& v, const std::string& name) const {
   if (!v.is_number_integer()) Fail(source_, name, v, "an integer");
-  const bool fits = v.is_number_unsigned()
-                        ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
-                        : v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min()) &&
-                              (std::is_unsigned_v<T> || v.get<int64_t>() <= int64_t(std::numeric_limits<T>::max()));
-  if (!fits) Fail(source_, name, v, IntegerRangeText<T>());
+  if (!FitsIn<T>(v)) Fail(source_, name, v, IntegerRangeText<T>());
   return v.get<T>();
 }
 

@@ -58,8 +58,8 @@ struct JsonSettingWriter {
     if (v) j[name] = *v;
   }
   template <typename T>
-  void Integer(const char* name, const std::optional<T>& v, SettingRange, const char*) const {
-    if (v) j[name] = *v;
+  void Integer(const char* name, const std::optional<T>& v, SettingRange r, const char* help) const {
+    Number(name, v, r, help);
   }
   void Seed(const char* name, uint64_t v, const char*) const { j[name] = v; }
 };
